@@ -1,0 +1,53 @@
+#pragma once
+
+#include <map>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace needlesteer::cli {
+
+// A usage error: the message says what was wrong and what was expected. Commands turn it
+// into exit status 2 with the message on stderr.
+class UsageError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// A small declarative parser for `command POSITIONAL... --flag --option VALUE`.
+class Arguments {
+public:
+    // Declares an option; `takes_value` options read the next argument (or `--name=value`).
+    Arguments& option(const std::string& name, bool takes_value, const std::string& help);
+
+    // Parses `args` (without the command name). Throws UsageError on an unknown option or a
+    // missing value.
+    void parse(const std::vector<std::string>& args);
+
+    bool has(const std::string& name) const;
+    std::optional<std::string> value(const std::string& name) const;
+    const std::vector<std::string>& positional() const { return positional_; }
+
+    // Typed accessors: throw UsageError naming the option and the expected form.
+    double number(const std::string& name, double fallback) const;
+    long integer(const std::string& name, long fallback) const;
+    std::vector<double> numberList(const std::string& name) const;  // "a,b,c"
+
+    std::string help() const;  // one line per declared option
+
+private:
+    struct Spec {
+        bool takes_value = false;
+        std::string help;
+    };
+    std::map<std::string, Spec> specs_;
+    std::vector<std::string> order_;
+    std::map<std::string, std::string> values_;
+    std::vector<std::string> positional_;
+};
+
+// Parses a whole string as a finite double; nullopt otherwise.
+std::optional<double> parseNumber(const std::string& text);
+
+}  // namespace needlesteer::cli

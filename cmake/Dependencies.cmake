@@ -1,0 +1,34 @@
+# Every external dependency is found here, and nowhere else. Each comes from the Debian
+# package named beside it; scripts/debian-packages.txt is the list the installer uses.
+find_package(Threads REQUIRED)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)                               # libeigen3-dev
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d imgcodecs videoio) # libopencv-dev
+find_package(nlohmann_json 3.10 REQUIRED)                                 # nlohmann-json3-dev
+find_package(SQLite3 REQUIRED)                                            # libsqlite3-dev
+find_package(OpenIGTLink REQUIRED NO_MODULE PATHS /usr/lib/openigtlink)      # libopenigtlink-dev
+if(NOT OpenIGTLink_VERSION_MAJOR EQUAL 1 OR OpenIGTLink_VERSION_MINOR LESS 11)
+    message(FATAL_ERROR "OpenIGTLink 1.11 or newer 1.x expected, found "
+        "${OpenIGTLink_VERSION_MAJOR}.${OpenIGTLink_VERSION_MINOR}")
+endif()
+# Debian's OpenIGTLink 1.11 config defines variables only; wrap them in a target.
+find_library(NEEDLESTEER_OPENIGTLINK_LIBRARY NAMES OpenIGTLink
+    HINTS ${OpenIGTLink_LIBRARY_DIRS} REQUIRED)
+add_library(OpenIGTLink::OpenIGTLink UNKNOWN IMPORTED)
+set_target_properties(OpenIGTLink::OpenIGTLink PROPERTIES
+    IMPORTED_LOCATION "${NEEDLESTEER_OPENIGTLINK_LIBRARY}"
+    INTERFACE_INCLUDE_DIRECTORIES "${OpenIGTLink_INCLUDE_DIRS}"
+    INTERFACE_SYSTEM_INCLUDE_DIRECTORIES "${OpenIGTLink_INCLUDE_DIRS}")
+
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Charts Concurrent Test) # qtbase5-dev, libqt5charts5-dev
+
+if(NEEDLESTEER_BUILD_TESTS)
+    find_package(GTest REQUIRED)                                          # libgtest-dev, libgmock-dev
+    include(GoogleTest)
+endif()
+
+if(NEEDLESTEER_BUILD_BENCH)
+    find_package(benchmark REQUIRED)                                      # libbenchmark-dev
+    # Benchmark-only peers: the comparisons are skipped, never faked, when they are absent.
+    find_package(ompl QUIET)                                              # libompl-dev
+    find_package(orocos_kdl QUIET)                                        # liborocos-kdl-dev
+endif()

@@ -1,0 +1,65 @@
+# tests/ mirrors the source tree: every folder tests/<area>/<component>/ with *_test.cpp
+# files becomes one GoogleTest executable test_<area>_<component>, each test case its own
+# ctest entry. Labels: `unit` (core and hw: also run under the asan preset), `gui` (Qt,
+# offscreen), `packaging`.
+set(CMAKE_AUTOMOC ON)
+
+add_library(needlesteer_test_support INTERFACE)
+target_compile_definitions(needlesteer_test_support INTERFACE
+    NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    NEEDLESTEER_TEST_RESOURCES="${CMAKE_CURRENT_SOURCE_DIR}/resources"
+    NEEDLESTEER_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# Qt tests get a main() that creates the QApplication (support/qt_test_main.cpp).
+add_library(needlesteer_qt_test_main STATIC support/qt_test_main.cpp)
+target_link_libraries(needlesteer_qt_test_main PUBLIC GTest::gtest Qt5::Widgets Qt5::Test)
+
+function(needlesteer_test_folder folder label)
+    file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${folder}/*_test.cpp")
+    if(NOT sources)
+        return()
+    endif()
+    string(REPLACE "/" "_" name "test_${folder}")
+    add_executable(${name} ${sources})
+    target_link_libraries(${name} PRIVATE needlesteer_test_support ${ARGN})
+    needlesteer_warnings(${name})
+    set(env "")
+    if(label STREQUAL "gui")
+        set(env "QT_QPA_PLATFORM=offscreen")
+    endif()
+    gtest_discover_tests(${name}
+        TEST_PREFIX "${folder}/"
+        PROPERTIES LABELS ${label} ENVIRONMENT "${env}" TIMEOUT 300
+        DISCOVERY_TIMEOUT 60)
+    set_property(GLOBAL APPEND PROPERTY NEEDLESTEER_TESTS_${label} ${name})
+endfunction()
+
+foreach(component common geometry scenario needle planning kinematics control vision session)
+    needlesteer_test_folder(core/${component} unit needlesteer_core GTest::gtest_main GTest::gmock)
+endforeach()
+foreach(component rt robot camera link)
+    needlesteer_test_folder(hw/${component} unit needlesteer_hw GTest::gtest_main GTest::gmock)
+endforeach()
+foreach(component common view plots calibration review)
+    needlesteer_test_folder(widgets/${component} gui needlesteer_widgets needlesteer_qt_test_main)
+endforeach()
+needlesteer_test_folder(app gui needlesteer_app needlesteer_qt_test_main
+    $<TARGET_OBJECTS:needlesteer_resources>)
+
+# The command-line surface, through the real executable.
+add_test(NAME cli/version COMMAND needlesteer --version)
+set_tests_properties(cli/version PROPERTIES LABELS unit
+    PASS_REGULAR_EXPRESSION "^needlesteer [0-9]+\\.[0-9]+\\.[0-9]+")
+add_test(NAME cli/help COMMAND needlesteer --help)
+set_tests_properties(cli/help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Usage: needlesteer")
+add_test(NAME cli/unknown_command COMMAND needlesteer frobnicate)
+set_tests_properties(cli/unknown_command PROPERTIES LABELS unit WILL_FAIL TRUE)
+
+# Builds the .deb and checks its control file and file list (tests/packaging/check_deb.sh).
+add_test(NAME packaging/deb
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_deb.sh" "${PROJECT_BINARY_DIR}")
+set_tests_properties(packaging/deb PROPERTIES LABELS packaging TIMEOUT 900 RUN_SERIAL TRUE)
+
+# `cmake --build --preset asan` builds only what the asan test run needs.
+get_property(unit_tests GLOBAL PROPERTY NEEDLESTEER_TESTS_unit)
+add_custom_target(unit_tests DEPENDS ${unit_tests} needlesteer)
