@@ -9,7 +9,7 @@ needlesteer_component(needlesteer_core_planning  planning  LIBS needlesteer_core
 needlesteer_component(needlesteer_core_kinematics kinematics LIBS needlesteer_core_common)
 needlesteer_component(needlesteer_core_control   control   LIBS needlesteer_core_kinematics needlesteer_core_planning)
 needlesteer_component(needlesteer_core_vision    vision    LIBS needlesteer_core_geometry needlesteer_core_needle ${OpenCV_LIBS})
-needlesteer_component(needlesteer_core_session   session   LIBS needlesteer_core_control needlesteer_core_scenario SQLite::SQLite3 nlohmann_json::nlohmann_json)
+needlesteer_component(needlesteer_core_session   session   LIBS needlesteer_core_control needlesteer_core_scenario needlesteer_core_vision SQLite::SQLite3 nlohmann_json::nlohmann_json)
 
 target_include_directories(needlesteer_core_vision SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 
