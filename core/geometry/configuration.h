@@ -15,4 +15,12 @@ struct Configuration {
     Eigen::Vector2d heading() const { return {std::cos(angle_rad), std::sin(angle_rad)}; }
 };
 
+// Exact equality (the scenario writer's round trip is exact); use a tolerance elsewhere.
+inline bool operator==(const Configuration& a, const Configuration& b) {
+    return a.position == b.position && a.angle_rad == b.angle_rad;
+}
+inline bool operator!=(const Configuration& a, const Configuration& b) {
+    return !(a == b);
+}
+
 }  // namespace needlesteer

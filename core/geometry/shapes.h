@@ -39,4 +39,30 @@ struct Workspace {
     }
 };
 
+// Exact equality, for the scenario round trip and the console's "changed?" checks.
+inline bool operator==(const Circle& a, const Circle& b) {
+    return a.center == b.center && a.radius == b.radius;
+}
+inline bool operator==(const Polygon& a, const Polygon& b) {
+    return a.vertices == b.vertices;
+}
+inline bool operator==(const Obstacle& a, const Obstacle& b) {
+    return a.id == b.id && a.shape == b.shape;
+}
+inline bool operator==(const Workspace& a, const Workspace& b) {
+    return a.is_rect == b.is_rect && a.polygon == b.polygon;
+}
+inline bool operator!=(const Circle& a, const Circle& b) {
+    return !(a == b);
+}
+inline bool operator!=(const Polygon& a, const Polygon& b) {
+    return !(a == b);
+}
+inline bool operator!=(const Obstacle& a, const Obstacle& b) {
+    return !(a == b);
+}
+inline bool operator!=(const Workspace& a, const Workspace& b) {
+    return !(a == b);
+}
+
 }  // namespace needlesteer

@@ -75,4 +75,41 @@ struct Scenario {
     std::optional<SimulationTruth> simulation;
 };
 
+// Exact, field-by-field equality: writeScenario round-trips exactly (load(write(s)) == s).
+inline bool operator==(const Target& a, const Target& b) {
+    return a.position == b.position && a.radius_mm == b.radius_mm;
+}
+inline bool operator==(const NeedleParameters& a, const NeedleParameters& b) {
+    return a.kappa_max_per_mm == b.kappa_max_per_mm && a.max_depth_mm == b.max_depth_mm;
+}
+inline bool operator==(const DutyCycleParameters& a, const DutyCycleParameters& b) {
+    return a.omega_ref_deg_s == b.omega_ref_deg_s && a.delta_s_mm == b.delta_s_mm &&
+           a.turns_per_cycle == b.turns_per_cycle;
+}
+inline bool operator==(const PlannerSettings& a, const PlannerSettings& b) {
+    return a.seed == b.seed && a.time_limit_s == b.time_limit_s &&
+           a.max_iterations == b.max_iterations && a.goal_bias == b.goal_bias;
+}
+inline bool operator==(const ScenarioEvent& a, const ScenarioEvent& b) {
+    return a.at_depth_mm == b.at_depth_mm && a.action == b.action;
+}
+inline bool operator==(const SimulationTruth& a, const SimulationTruth& b) {
+    return a.kappa_max_true_per_mm == b.kappa_max_true_per_mm &&
+           a.dc_curvature_exponent == b.dc_curvature_exponent &&
+           a.initial_angle_error_deg == b.initial_angle_error_deg &&
+           a.initial_position_error_mm == b.initial_position_error_mm &&
+           a.curvature_noise == b.curvature_noise && a.click_noise_mm == b.click_noise_mm &&
+           a.click_angle_noise_deg == b.click_angle_noise_deg &&
+           a.tracking_noise_mm == b.tracking_noise_mm && a.seed == b.seed && a.events == b.events;
+}
+inline bool operator==(const Scenario& a, const Scenario& b) {
+    return a.name == b.name && a.description == b.description && a.workspace == b.workspace &&
+           a.obstacles == b.obstacles && a.safety_margin_mm == b.safety_margin_mm &&
+           a.entry == b.entry && a.target == b.target && a.needle == b.needle &&
+           a.duty_cycle == b.duty_cycle && a.planner == b.planner && a.simulation == b.simulation;
+}
+inline bool operator!=(const Scenario& a, const Scenario& b) {
+    return !(a == b);
+}
+
 }  // namespace needlesteer

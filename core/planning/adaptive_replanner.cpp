@@ -1,0 +1,152 @@
+#include "core/planning/adaptive_replanner.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "core/planning/path_adjuster.h"
+#include "core/planning/validity_checker.h"
+
+namespace needlesteer {
+namespace {
+
+using Clock = TerminationCondition::Clock;
+
+double elapsedMs(Clock::time_point since) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - since).count();
+}
+
+// The tip's own clearance below which no margin relaxation can help (it is touching).
+constexpr double kRelaxationSlackMm = 1e-6;
+
+// The margin to enforce from the tip: the problem's, or -- when the tip already is closer
+// than that to an obstacle or the border (tracking noise, a model error, a new obstacle) --
+// just under the tip's own clearance, so that the new path gets no closer than the tip is.
+double effectiveMargin(const PlanningProblem& problem) {
+    const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
+    const double tip = std::min(plain.borderClearance(problem.start.position),
+                                plain.obstacleClearance(problem.start.position));
+    if (tip < problem.safety_margin_mm && tip > 2.0 * kRelaxationSlackMm) {
+        return tip - kRelaxationSlackMm;
+    }
+    return problem.safety_margin_mm;
+}
+
+}  // namespace
+
+const char* toString(ReplanOutcome outcome) {
+    switch (outcome) {
+        case ReplanOutcome::planned:
+            return "planned";
+        case ReplanOutcome::adjusted:
+            return "adjusted";
+        case ReplanOutcome::replanned:
+            return "replanned";
+        case ReplanOutcome::kept_previous:
+            return "kept_previous";
+    }
+    return "unknown";
+}
+
+AdaptiveReplanner::AdaptiveReplanner(ArcRrtOptions options) : options_(options) {}
+
+void AdaptiveReplanner::reset() {
+    current_.reset();
+    reaches_target_ = false;
+}
+
+ReplanResult AdaptiveReplanner::plan(const PlanningProblem& problem,
+                                     const TerminationCondition& termination) {
+    reset();
+    return fromRrt(problem, termination, problem.safety_margin_mm, ReplanOutcome::planned);
+}
+
+ReplanResult AdaptiveReplanner::fromRrt(const PlanningProblem& problem,
+                                        const TerminationCondition& termination, double margin_mm,
+                                        ReplanOutcome outcome) {
+    ArcRrtOptions options = options_;
+    options.margin_override_mm = margin_mm;
+    const PlanResult rrt = ArcRrtPlanner(options).solve(problem, termination);
+    ReplanResult r;
+    r.iterations = rrt.iterations;
+    r.margin_mm = margin_mm;
+    r.tree = rrt.tree;
+    r.time_ms = rrt.planning_time_ms;
+    if (rrt.success) {
+        r.outcome = outcome;
+        r.reaches_target = true;
+        r.plan = rrt.plan;
+        r.plan.id = next_id_++;
+        r.min_clearance_mm = rrt.min_clearance_mm;
+        current_ = r.plan;
+        reaches_target_ = true;
+        return r;
+    }
+    r.outcome = ReplanOutcome::kept_previous;
+    r.reason = rrt.reason;
+    r.message = rrt.message;
+    reaches_target_ = false;
+    if (current_) {
+        r.plan = *current_;
+        r.message += "; the previous plan is kept but no longer reaches the target";
+        const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
+        r.min_clearance_mm = pathClearance(plain, r.plan.arcs);
+    }
+    return r;
+}
+
+ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
+                                       const TerminationCondition& termination) {
+    const Clock::time_point started = Clock::now();
+    const double margin = effectiveMargin(problem);
+    if (!current_) {
+        ReplanResult r = fromRrt(problem, termination, margin, ReplanOutcome::planned);
+        r.time_ms = elapsedMs(started);
+        return r;
+    }
+    ReplanResult r;
+    r.margin_mm = margin;
+    if (const auto diagnosis = diagnoseProblem(problem, margin)) {
+        r.outcome = ReplanOutcome::kept_previous;
+        r.reason = diagnosis->reason;
+        r.message =
+            diagnosis->message + "; the previous plan is kept but no longer reaches the target";
+        r.plan = *current_;
+        reaches_target_ = false;
+        r.time_ms = elapsedMs(started);
+        return r;
+    }
+
+    // "Adjust the path P when possible": re-fit arcs through points of the remaining plan
+    // onto the target; else merge back onto the plan with a biarc; else steer first, then
+    // re-fit (path_adjuster.h).
+    const StateValidityChecker checker(problem.workspace, problem.obstacles, margin);
+    const ArcMotionValidator validator(checker);
+    auto adjusted = refitThroughPlan(*current_, problem, validator);
+    if (!adjusted) {
+        adjusted = rejoinPlan(*current_, problem, validator);
+    }
+    if (!adjusted) {
+        adjusted = steerThenRefit(*current_, problem, validator);
+    }
+    if (adjusted) {
+        r.outcome = ReplanOutcome::adjusted;
+        r.reaches_target = true;
+        r.plan.id = next_id_++;
+        r.plan.start = problem.start;
+        r.plan.start_depth_mm = problem.start_depth_mm;
+        r.plan.arcs = std::move(*adjusted);
+        const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
+        r.min_clearance_mm = pathClearance(plain, r.plan.arcs);
+        current_ = r.plan;
+        reaches_target_ = true;
+        r.time_ms = elapsedMs(started);
+        return r;
+    }
+
+    // A collision in the re-fitted arcs, or a curvature beyond kappa_max: plan anew.
+    r = fromRrt(problem, termination, margin, ReplanOutcome::replanned);
+    r.time_ms = elapsedMs(started);
+    return r;
+}
+
+}  // namespace needlesteer

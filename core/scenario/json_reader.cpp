@@ -1,0 +1,283 @@
+#include "core/scenario/json_reader.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <set>
+#include <vector>
+
+#include "core/scenario/scenario_error.h"
+
+namespace needlesteer::json_reader {
+namespace {
+
+std::string formatBound(double v) {
+    Json j = v;
+    if (v == std::floor(v) && std::abs(v) < 1e15) {
+        j = static_cast<long long>(v);
+    }
+    return j.dump();
+}
+
+// Tracks where the parser is, so a duplicate key can be reported with its full path.
+class DuplicateKeyFinder {
+  public:
+    bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
+        using E = Json::parse_event_t;
+        switch (event) {
+            case E::object_start:
+                enterElement();
+                frames_.push_back(Frame{true, {}, {}, 0});
+                break;
+            case E::array_start:
+                enterElement();
+                frames_.push_back(Frame{false, {}, {}, 0});
+                break;
+            case E::key: {
+                Frame& top = frames_.back();
+                top.key = parsed.get<std::string>();
+                if (!top.keys.insert(top.key).second && !duplicate_) {
+                    duplicate_ = pathOfTop();
+                }
+                break;
+            }
+            case E::value:
+                enterElement();
+                break;
+            case E::object_end:
+            case E::array_end:
+                frames_.pop_back();
+                break;
+        }
+        return true;
+    }
+
+    const std::optional<std::string>& duplicate() const { return duplicate_; }
+
+    // Path of the value being read now (for errors the parser raises mid-value).
+    std::string currentPath() const {
+        std::string path;
+        for (const Frame& f : frames_) {
+            path = f.is_object ? Reader::child(path, f.key) : Reader::child(path, f.next);
+        }
+        return path;
+    }
+
+  private:
+    struct Frame {
+        bool is_object;
+        std::set<std::string> keys;
+        std::string key;   // objects: the key being read
+        std::size_t next;  // arrays: index of the next element
+    };
+
+    void enterElement() {
+        if (!frames_.empty() && !frames_.back().is_object) {
+            ++frames_.back().next;
+        }
+    }
+
+    // Path of the element the top frame is reading.
+    std::string pathOfTop() const {
+        std::string path;
+        for (const Frame& f : frames_) {
+            path = f.is_object ? Reader::child(path, f.key) : Reader::child(path, f.next - 1);
+        }
+        return path;
+    }
+
+    std::vector<Frame> frames_;
+    std::optional<std::string> duplicate_;
+};
+
+}  // namespace
+
+Json parseStrict(const std::string& text, const std::string& source) {
+    DuplicateKeyFinder finder;
+    Json root;
+    try {
+        root = Json::parse(text, std::ref(finder));
+    } catch (const Json::parse_error& e) {
+        std::string what = e.what();
+        if (const auto p = what.find("] ");
+            what.rfind("[json.exception", 0) == 0 && p != std::string::npos) {
+            what = what.substr(p + 2);
+        }
+        std::replace(what.begin(), what.end(), '\n', ' ');
+        throw ScenarioError(source, "", "not valid JSON: " + what);
+    } catch (const Json::out_of_range& e) {
+        // nlohmann refuses numbers beyond the range of a double (e.g. 1e999) while parsing.
+        std::string what = e.what();
+        if (const auto p = what.find("] "); p != std::string::npos) {
+            what = what.substr(p + 2);
+        }
+        throw ScenarioError(source, finder.currentPath(), "expected a finite number, got " + what);
+    }
+    if (finder.duplicate()) {
+        throw ScenarioError(source, *finder.duplicate(),
+                            "duplicate key; each key may appear only once");
+    }
+    return root;
+}
+
+void Reader::fail(const std::string& path, const std::string& detail) const {
+    throw ScenarioError(source_, path, detail);
+}
+
+std::string Reader::child(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+}
+
+std::string Reader::child(const std::string& path, std::size_t index) {
+    return path + "[" + std::to_string(index) + "]";
+}
+
+std::string Reader::describe(const Json& j) {
+    if (j.is_number_float() && !std::isfinite(j.get<double>())) {
+        return "a number out of the range of a double";
+    }
+    if (j.is_object()) {
+        return "an object";
+    }
+    const std::string text = j.dump();
+    if (j.is_array() && text.size() > 40) {
+        return "an array of " + std::to_string(j.size()) + " items";
+    }
+    if (text.size() > 40) {
+        return text.substr(0, 37) + "...";
+    }
+    return text;
+}
+
+void Reader::expectObject(const Json& j, const std::string& path,
+                          std::initializer_list<const char*> required,
+                          std::initializer_list<const char*> optional) const {
+    if (!j.is_object()) {
+        fail(path.empty() ? std::string("(document)") : path,
+             "expected an object, got " + describe(j));
+    }
+    auto allowed = [&](const std::string& key) {
+        return std::any_of(required.begin(), required.end(),
+                           [&](const char* k) { return key == k; }) ||
+               std::any_of(optional.begin(), optional.end(),
+                           [&](const char* k) { return key == k; });
+    };
+    for (const auto& item : j.items()) {
+        if (!allowed(item.key())) {
+            std::string expected;
+            for (const auto* list : {&required, &optional}) {
+                for (const char* k : *list) {
+                    expected += (expected.empty() ? "" : ", ") + std::string(k);
+                }
+            }
+            fail(child(path, item.key()), "unknown key; expected one of: " + expected);
+        }
+    }
+    for (const char* k : required) {
+        if (!j.contains(k)) {
+            fail(child(path, k), "missing required key");
+        }
+    }
+}
+
+const Json& Reader::array(const Json& j, const std::string& path) const {
+    if (!j.is_array()) {
+        fail(path, "expected an array, got " + describe(j));
+    }
+    return j;
+}
+
+std::string Reader::string(const Json& j, const std::string& path) const {
+    if (!j.is_string()) {
+        fail(path, "expected a string, got " + describe(j));
+    }
+    return j.get<std::string>();
+}
+
+double Reader::number(const Json& j, const std::string& path) const {
+    if (!j.is_number()) {
+        fail(path, "expected a number, got " + describe(j));
+    }
+    const double v = j.get<double>();
+    if (!std::isfinite(v)) {
+        fail(path, "expected a finite number, got " + describe(j));
+    }
+    return v;
+}
+
+double Reader::atLeast(const Json& j, const std::string& path, double min) const {
+    const double v = number(j, path);
+    if (!(v >= min)) {
+        fail(path, "expected a number >= " + formatBound(min) + ", got " + describe(j));
+    }
+    return v;
+}
+
+double Reader::greaterThan(const Json& j, const std::string& path, double min) const {
+    const double v = number(j, path);
+    if (!(v > min)) {
+        fail(path, "expected a number > " + formatBound(min) + ", got " + describe(j));
+    }
+    return v;
+}
+
+double Reader::between(const Json& j, const std::string& path, double lo, double hi) const {
+    const double v = number(j, path);
+    if (!(v >= lo && v <= hi)) {
+        fail(path, "expected a number between " + formatBound(lo) + " and " + formatBound(hi) +
+                       ", got " + describe(j));
+    }
+    return v;
+}
+
+long long Reader::wholeNumber(const Json& j, const std::string& path, long long min,
+                              long long max) const {
+    const std::string expected = "expected a whole number between " + std::to_string(min) +
+                                 " and " + std::to_string(max) + ", got " + describe(j);
+    if (j.is_number_unsigned()) {
+        const auto u = j.get<std::uint64_t>();
+        if (u > static_cast<std::uint64_t>(max) ||
+            (min > 0 && u < static_cast<std::uint64_t>(min))) {
+            fail(path, expected);
+        }
+        return static_cast<long long>(u);
+    }
+    if (j.is_number_integer()) {
+        const auto v = j.get<long long>();
+        if (v < min || v > max) {
+            fail(path, expected);
+        }
+        return v;
+    }
+    const double v = number(j, path);
+    if (v != std::floor(v) || v < static_cast<double>(min) || v > static_cast<double>(max)) {
+        fail(path, expected);
+    }
+    return static_cast<long long>(v);
+}
+
+std::uint64_t Reader::seed(const Json& j, const std::string& path) const {
+    if (j.is_number_unsigned()) {
+        return j.get<std::uint64_t>();
+    }
+    const std::string expected =
+        "expected a whole number between 0 and 18446744073709551615, got " + describe(j);
+    if (j.is_number_integer()) {
+        fail(path, expected);  // integers that are not unsigned are negative
+    }
+    const double v = number(j, path);
+    if (v != std::floor(v) || v < 0.0 || v > 9007199254740992.0) {
+        fail(path, expected);
+    }
+    return static_cast<std::uint64_t>(v);
+}
+
+Eigen::Vector2d Reader::point(const Json& j, const std::string& path) const {
+    if (!j.is_array() || j.size() != 2) {
+        fail(path, "expected a point [x, y], got " + describe(j));
+    }
+    return {number(j[0], child(path, 0)), number(j[1], child(path, 1))};
+}
+
+}  // namespace needlesteer::json_reader
