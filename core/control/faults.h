@@ -1,0 +1,63 @@
+#pragma once
+
+#include <cstdint>
+
+// Faults of the steering control, as the bit set TelemetrySample::fault_flags carries. Any
+// fault stops the motion in the cycle it is detected in (the arm holds the measured pose,
+// insertion and spin are zero) and stays latched until the operator clears it.
+namespace needlesteer {
+
+enum class Fault : std::uint32_t {
+    JointLimit = 1U << 0,          // a commanded joint would leave its range (minus margin)
+    JointSpeed = 1U << 1,          // a commanded joint speed above the joint's limit
+    FollowingError = 1U << 2,      // measured joint too far from its command
+    LateWakeup = 1U << 3,          // the control cycle woke later than the allowed limit
+    EmergencyStop = 1U << 4,       // the robot reports its emergency stop
+    RobotFault = 1U << 5,          // the robot backend reports a fault or is not active
+    SpinIncomplete = 1U << 6,      // joint 6 did not finish its turn in time (Fig. 5 check)
+    DepthLimit = 1U << 7,          // insertion deeper than the needle's max_depth_mm
+    InvalidMeasurement = 1U << 8,  // non-finite joints or a non-positive time step
+    TaskError = 1U << 9,           // beta, x, y or depth error above its limit
+};
+
+constexpr std::uint32_t faultBit(Fault f) {
+    return static_cast<std::uint32_t>(f);
+}
+constexpr bool hasFault(std::uint32_t flags, Fault f) {
+    return (flags & faultBit(f)) != 0;
+}
+
+inline const char* toString(Fault f) {
+    switch (f) {
+        case Fault::JointLimit:
+            return "joint limit";
+        case Fault::JointSpeed:
+            return "joint speed limit";
+        case Fault::FollowingError:
+            return "following error";
+        case Fault::LateWakeup:
+            return "late wake-up of the control cycle";
+        case Fault::EmergencyStop:
+            return "emergency stop";
+        case Fault::RobotFault:
+            return "robot fault";
+        case Fault::SpinIncomplete:
+            return "joint 6 turn incomplete";
+        case Fault::DepthLimit:
+            return "insertion depth beyond max_depth_mm";
+        case Fault::InvalidMeasurement:
+            return "invalid measurement";
+        case Fault::TaskError:
+            return "insertion task error above limit";
+    }
+    return "?";
+}
+
+// Every fault, for iterating over a bit set.
+inline constexpr Fault kAllFaults[] = {
+    Fault::JointLimit,         Fault::JointSpeed, Fault::FollowingError, Fault::LateWakeup,
+    Fault::EmergencyStop,      Fault::RobotFault, Fault::SpinIncomplete, Fault::DepthLimit,
+    Fault::InvalidMeasurement, Fault::TaskError,
+};
+
+}  // namespace needlesteer
