@@ -1,0 +1,244 @@
+// `needlesteer calibrate IMAGE... --board COLSxROWS --square-mm S [--px-per-mm P]
+//  [--origin X,Y] [--size-mm W,H] [--max-rms MM] [--camera ID] [--out FILE] [--json]`:
+// the metric rectification of section VI-A from chessboard images (issue 5): the homography
+// from image pixels to plane millimetres, the resolution by least squares, the RMS error.
+#include <cmath>
+#include <cstdio>
+#include <iomanip>
+#include <ostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/cli/arguments.h"
+#include "core/common/angles.h"
+#include "core/vision/calibration_file.h"
+#include "core/vision/chessboard.h"
+#include "core/vision/plane_calibration.h"
+
+namespace needlesteer::cli {
+
+int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Arguments calibrateArguments() {
+    Arguments a;
+    a.option("board", true, "inner corners of the chessboard, COLSxROWS (e.g. 9x6)")
+        .option("square-mm", true, "side of one chessboard square in millimetres")
+        .option("px-per-mm", true, "resolution of the rectified image (default: the camera's)")
+        .option("origin", true,
+                "plane position X,Y (mm) of the first image's first inner corner (default 0,0)")
+        .option("size-mm", true, "rectified area W,H in mm (default: what the camera sees)")
+        .option("max-rms", true, "refuse a calibration with a larger RMS error (mm, default 0.5)")
+        .option("camera", true, "camera id recorded in the file (default: unknown)")
+        .option("out", true, "write the calibration file (needlesteer.calibration/1)")
+        .option("json", false, "print one JSON object")
+        .option("help", false, "show this help");
+    return a;
+}
+
+vision::ChessboardSpec parseBoard(const Arguments& a) {
+    const auto board = a.value("board");
+    if (!board) {
+        throw UsageError("option --board is required: inner corners as COLSxROWS, e.g. 9x6");
+    }
+    const auto x = board->find('x');
+    vision::ChessboardSpec spec;
+    const auto cols = x == std::string::npos ? std::nullopt : parseNumber(board->substr(0, x));
+    const auto rows = x == std::string::npos ? std::nullopt : parseNumber(board->substr(x + 1));
+    if (!cols || !rows || *cols != std::floor(*cols) || *rows != std::floor(*rows) ||
+        *cols > 1000 || *rows > 1000) {
+        throw UsageError("option --board: '" + *board + "' is not COLSxROWS (e.g. 9x6)");
+    }
+    spec.cols = static_cast<int>(*cols);
+    spec.rows = static_cast<int>(*rows);
+    if (!a.has("square-mm")) {
+        throw UsageError("option --square-mm is required: the side of one square in mm");
+    }
+    spec.square_mm = a.number("square-mm", 0.0);
+    if (const std::string invalid = vision::validateChessboardSpec(spec); !invalid.empty()) {
+        throw UsageError("options --board/--square-mm: " + invalid);
+    }
+    return spec;
+}
+
+Eigen::Vector2d parsePair(const Arguments& a, const std::string& name, Eigen::Vector2d fallback) {
+    if (!a.has(name)) {
+        return fallback;
+    }
+    const std::vector<double> v = a.numberList(name);
+    if (v.size() != 2) {
+        throw UsageError("option --" + name + ": expected two numbers X,Y, got " +
+                         std::to_string(v.size()));
+    }
+    return {v[0], v[1]};
+}
+
+Json matrixJson(const Eigen::Matrix3d& m) {
+    Json rows = Json::array();
+    for (int r = 0; r < 3; ++r) {
+        rows.push_back({m(r, 0), m(r, 1), m(r, 2)});
+    }
+    return rows;
+}
+
+}  // namespace
+
+int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    const auto usage_error = [&](const std::string& message) {
+        err << "needlesteer calibrate: " << message << "\n";
+        return 2;
+    };
+    Arguments a = calibrateArguments();
+    vision::ChessboardSpec spec;
+    vision::PlaneCalibrationOptions options;
+    std::vector<std::vector<cv::Point2f>> views;
+    cv::Size image_size;
+    try {
+        a.parse(args);
+        if (a.has("help")) {
+            out << "Usage: needlesteer calibrate IMAGE... --board COLSxROWS --square-mm S "
+                   "[options]\n"
+                << "Calibrates the camera to the phantom plane from images of a chessboard lying\n"
+                << "in it: the homography from image pixels to plane millimetres, the resolution\n"
+                << "and the RMS error. The first image's board fixes the plane frame; the board\n"
+                << "may be moved in the plane between images. Exit status: 0 calibrated, 1\n"
+                << "refused (degenerate views or RMS above --max-rms), 2 bad input.\n\nOptions:\n"
+                << a.help();
+            return 0;
+        }
+        if (a.positional().empty()) {
+            throw UsageError("expected at least one chessboard image");
+        }
+        spec = parseBoard(a);
+        options.board_origin_mm = parsePair(a, "origin", {0.0, 0.0});
+        options.rectified_size_mm = parsePair(a, "size-mm", {0.0, 0.0});
+        if (a.has("size-mm") && !(options.rectified_size_mm.minCoeff() > 0.0)) {
+            throw UsageError("option --size-mm: expected two positive sizes W,H in mm");
+        }
+        options.px_per_mm = a.number("px-per-mm", 0.0);
+        if (a.has("px-per-mm") && !(options.px_per_mm > 0.0 && options.px_per_mm <= 100.0)) {
+            throw UsageError("option --px-per-mm: expected a resolution in (0, 100] px/mm");
+        }
+        options.max_rms_mm = a.number("max-rms", 0.5);
+        if (!(options.max_rms_mm > 0.0)) {
+            throw UsageError("option --max-rms: expected a positive number of millimetres");
+        }
+        for (const std::string& file : a.positional()) {
+            const cv::Mat image = cv::imread(file, cv::IMREAD_GRAYSCALE);
+            if (image.empty()) {
+                throw UsageError(file + ": not a readable image");
+            }
+            if (!views.empty() && image.size() != image_size) {
+                throw UsageError(
+                    file + ": " + std::to_string(image.cols) + "x" + std::to_string(image.rows) +
+                    " pixels, but " + a.positional().front() + " is " +
+                    std::to_string(image_size.width) + "x" + std::to_string(image_size.height) +
+                    " (all images must come from one camera setting)");
+            }
+            image_size = image.size();
+            const vision::ChessboardDetection d = vision::detectChessboard(image, spec);
+            if (!d.found) {
+                throw UsageError(file + ": board not found (" + d.reason + ")");
+            }
+            views.push_back(d.corners);
+        }
+    } catch (const UsageError& e) {
+        return usage_error(e.what());
+    }
+
+    const vision::PlaneCalibration c = vision::calibratePlane(views, spec, image_size, options);
+    if (c.refusal == vision::CalibrationRefusal::TooFewCorners ||
+        c.refusal == vision::CalibrationRefusal::BoardNotFound) {
+        const std::string where =
+            c.refused_view >= 0 ? a.positional()[static_cast<std::size_t>(c.refused_view)] + ": "
+                                : std::string();
+        return usage_error(where + c.reason);
+    }
+
+    vision::CameraCalibration calibration;
+    calibration.camera_id = a.value("camera").value_or("unknown");
+    calibration.image_size = image_size;
+    calibration.board = spec;
+    calibration.board_origin_mm = options.board_origin_mm;
+    calibration.image_to_plane = c.image_to_plane;
+    calibration.resolution_mm_per_px = c.resolution_mm_per_px;
+    calibration.rms_error_mm = c.rms_error_mm;
+    calibration.views_used = c.views_used;
+    calibration.px_per_mm = c.px_per_mm;
+    calibration.rectified_size_mm = c.rectified_size_mm;
+    calibration.date = vision::currentUtcDate();
+
+    if (c.accepted()) {
+        if (const auto path = a.value("out")) {
+            try {
+                vision::saveCalibration(calibration, *path);
+            } catch (const vision::CalibrationFileError& e) {
+                return usage_error(std::string("option --out: ") + e.what());
+            }
+        }
+    }
+
+    if (a.has("json")) {
+        Json j;
+        j["accepted"] = c.accepted();
+        if (!c.accepted()) {
+            j["refusal"] = vision::toString(c.refusal);
+            j["reason"] = c.reason;
+        }
+        j["homography"] = matrixJson(c.image_to_plane);
+        j["resolution_mm_per_px"] = c.resolution_mm_per_px;
+        j["rms_error_mm"] = c.rms_error_mm;
+        j["views_used"] = c.views_used;
+        j["px_per_mm"] = c.px_per_mm;
+        j["rectified_size_mm"] = {c.rectified_size_mm.x(), c.rectified_size_mm.y()};
+        Json views_json = Json::array();
+        for (std::size_t v = 0; v < c.view_rms_mm.size(); ++v) {
+            views_json.push_back(
+                {{"image", a.positional()[v]},
+                 {"rms_error_mm", c.view_rms_mm[v]},
+                 {"board_pose",
+                  {c.view_pose[v].x(), c.view_pose[v].y(), radToDeg(c.view_pose[v].z())}}});
+        }
+        j["views"] = std::move(views_json);
+        if (c.accepted() && a.has("out")) {
+            j["out"] = *a.value("out");
+        }
+        out << j.dump() << "\n";
+    } else {
+        out << std::setprecision(10) << "homography (image px -> plane mm):\n";
+        for (int r = 0; r < 3; ++r) {
+            out << "  " << c.image_to_plane(r, 0) << " " << c.image_to_plane(r, 1) << " "
+                << c.image_to_plane(r, 2) << "\n";
+        }
+        out << std::setprecision(6) << "resolution_mm_per_px: " << c.resolution_mm_per_px << "\n"
+            << "rms_error_mm: " << c.rms_error_mm << "\n"
+            << "views_used: " << c.views_used << "\n"
+            << "rectified: " << c.px_per_mm << " px/mm over " << c.rectified_size_mm.x() << " x "
+            << c.rectified_size_mm.y() << " mm\n";
+        for (std::size_t v = 0; v < c.view_rms_mm.size(); ++v) {
+            out << "  " << a.positional()[v] << ": rms " << c.view_rms_mm[v] << " mm, board at ("
+                << c.view_pose[v].x() << ", " << c.view_pose[v].y() << ") mm, "
+                << radToDeg(c.view_pose[v].z()) << " deg\n";
+        }
+        if (c.accepted() && a.has("out")) {
+            out << "written: " << *a.value("out") << "\n";
+        }
+    }
+    if (!c.accepted()) {
+        const std::string where =
+            c.refused_view >= 0 ? a.positional()[static_cast<std::size_t>(c.refused_view)] + ": "
+                                : std::string();
+        err << "needlesteer calibrate: refused, " << where << c.reason << "\n";
+        return 1;
+    }
+    return 0;
+}
+
+}  // namespace needlesteer::cli

@@ -1,0 +1,172 @@
+// `needlesteer track VIDEO|IMAGE_DIR --calibration FILE --entry X,Y,DEG [--kappa K]
+//  [--speed-mm-s V] [--fps F] [--json]`: automatic tip tracking (issue 5) over recorded raw
+// camera frames: each frame is rectified with the calibration and the tracker reports the
+// needle tip configuration in plane millimetres, or that it does not see it.
+#include <cmath>
+#include <iomanip>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/arguments.h"
+#include "core/common/angles.h"
+#include "core/vision/calibration_file.h"
+#include "core/vision/plane_rectification.h"
+#include "core/vision/tip_tracker.h"
+#include "hw/camera/recorded_camera.h"
+
+namespace needlesteer::cli {
+
+int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Arguments trackArguments() {
+    Arguments a;
+    a.option("calibration", true, "calibration file (needlesteer.calibration/1) of the camera")
+        .option("entry", true, "needle entry configuration X,Y,DEG in the plane frame (mm, deg)")
+        .option("kappa", true,
+                "expected signed curvature in 1/mm (default: the calibration's, else 0)")
+        .option("speed-mm-s", true,
+                "insertion speed in mm/s, the tracker's prior (default: estimated from the images)")
+        .option("fps", true, "frame rate of an image directory (default 30)")
+        .option("json", false, "one JSON object per frame")
+        .option("help", false, "show this help");
+    return a;
+}
+
+double rounded(double v, double step) {
+    return std::round(v / step) * step;
+}
+
+}  // namespace
+
+int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    const auto usage_error = [&](const std::string& message) {
+        err << "needlesteer track: " << message << "\n";
+        return 2;
+    };
+    Arguments a = trackArguments();
+    vision::CameraCalibration calibration;
+    Configuration entry;
+    double kappa = 0.0;
+    double speed = std::numeric_limits<double>::quiet_NaN();
+    std::unique_ptr<camera::RecordedCamera> source;
+    try {
+        a.parse(args);
+        if (a.has("help")) {
+            out << "Usage: needlesteer track VIDEO|IMAGE_DIR --calibration FILE --entry X,Y,DEG "
+                   "[options]\n"
+                << "Tracks the needle tip in recorded raw camera frames, rectified with the\n"
+                << "calibration, and prints per frame: frame, t_s, found, tip_mm, angle_deg,\n"
+                << "confidence. Exit status: 0 done, 1 a frame could not be read, 2 bad input.\n\n"
+                << "Options:\n"
+                << a.help();
+            return 0;
+        }
+        if (a.positional().size() != 1) {
+            throw UsageError("expected one video file or image directory, got " +
+                             std::to_string(a.positional().size()) + " arguments");
+        }
+        const auto calibration_path = a.value("calibration");
+        if (!calibration_path) {
+            throw UsageError("option --calibration is required: the camera's calibration file");
+        }
+        calibration = vision::loadCalibration(*calibration_path);
+        const std::vector<double> q = a.numberList("entry");
+        if (q.size() != 3) {
+            throw UsageError("option --entry is required as X,Y,DEG (3 numbers), got " +
+                             std::to_string(q.size()));
+        }
+        entry.position = {q[0], q[1]};
+        entry.angle_rad = degToRad(q[2]);
+        kappa = a.number("kappa",
+                         calibration.curvature ? calibration.curvature->kappa_max_per_mm : 0.0);
+        if (a.has("speed-mm-s")) {
+            speed = a.number("speed-mm-s", 0.0);
+            if (speed < 0.0) {
+                throw UsageError("option --speed-mm-s: expected a speed >= 0");
+            }
+        }
+        const double fps = a.number("fps", 30.0);
+        if (!(fps > 0.0)) {
+            throw UsageError("option --fps: expected a positive frame rate");
+        }
+        try {
+            source = std::make_unique<camera::RecordedCamera>(a.positional()[0], fps);
+        } catch (const camera::CameraError& e) {
+            throw UsageError(e.what());
+        }
+        if (const std::string mismatch =
+                vision::imageSizeMismatch(calibration, source->imageSize());
+            !mismatch.empty()) {
+            throw UsageError(*calibration_path + ": " + mismatch + " (" + a.positional()[0] + ")");
+        }
+    } catch (const vision::CalibrationFileError& e) {
+        return usage_error(e.what());
+    } catch (const UsageError& e) {
+        return usage_error(e.what());
+    }
+
+    const vision::PlaneRectification rectification = calibration.rectification();
+    const vision::Rectifier rectifier(rectification);
+    vision::TipTracker tracker({}, rectification.pxPerMm(), entry);
+    cv::Mat rectified;
+    double previous_t = 0.0;
+    for (camera::GrabResult g = source->grab();; g = source->grab()) {
+        if (g.status == camera::GrabStatus::EndOfStream) {
+            break;
+        }
+        if (g.status == camera::GrabStatus::Failed) {
+            err << "needlesteer track: " << g.message << "\n";
+            return 1;
+        }
+        rectifier.rectify(g.frame.image, rectified);
+        vision::InsertionPrior prior;
+        prior.curvature_per_mm = kappa;
+        if (std::isfinite(speed)) {
+            prior.depth_increment_mm =
+                g.frame.index == 0 ? 0.0 : speed * (g.frame.t_s - previous_t);
+        }
+        previous_t = g.frame.t_s;
+        const vision::TipEstimate e = tracker.update(rectified, prior);
+        if (a.has("json")) {
+            Json j;
+            j["frame"] = g.frame.index;
+            j["t_s"] = rounded(g.frame.t_s, 1e-6);
+            j["found"] = e.found;
+            if (e.found) {
+                j["tip_mm"] = {rounded(e.tip.position.x(), 1e-4),
+                               rounded(e.tip.position.y(), 1e-4)};
+                j["angle_deg"] = rounded(radToDeg(wrapAngle(e.tip.angle_rad)), 1e-3);
+            } else {
+                j["tip_mm"] = nullptr;
+                j["angle_deg"] = nullptr;
+                j["reason"] = e.reason;
+            }
+            j["confidence"] = rounded(e.confidence, 1e-4);
+            j["state"] = vision::toString(e.state);
+            out << j.dump() << "\n";
+        } else {
+            out << "frame " << g.frame.index << " t=" << std::fixed << std::setprecision(3)
+                << g.frame.t_s << " s: ";
+            if (e.found) {
+                out << "tip (" << std::setprecision(2) << e.tip.position.x() << ", "
+                    << e.tip.position.y() << ") mm, " << std::setprecision(1)
+                    << radToDeg(wrapAngle(e.tip.angle_rad)) << " deg, confidence "
+                    << std::setprecision(2) << e.confidence << "\n";
+            } else {
+                out << "no tip (" << e.reason << ", " << vision::toString(e.state) << ")\n";
+            }
+            out << std::defaultfloat;
+        }
+    }
+    return 0;
+}
+
+}  // namespace needlesteer::cli

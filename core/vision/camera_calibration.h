@@ -1,0 +1,52 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "core/vision/chessboard.h"
+#include "core/vision/plane_rectification.h"
+
+// What a calibration file (`needlesteer.calibration/1`, docs/vision.md) holds: the camera it
+// was made with, the metric rectification of section VI-A, and optionally the identified
+// natural curvature of the needle-tissue pair.
+namespace needlesteer::vision {
+
+inline constexpr const char* kCalibrationFormat = "needlesteer.calibration/1";
+
+struct IdentifiedCurvature {
+    double kappa_max_per_mm = 0.0;
+    double std_per_mm = 0.0;
+    int insertions = 0;
+};
+
+struct CameraCalibration {
+    std::string camera_id;        // "sim", "/dev/video0", "0", a file path...
+    cv::Size image_size{0, 0};    // the camera image size it is valid for
+    ChessboardSpec board;
+    Eigen::Vector2d board_origin_mm{0.0, 0.0};
+    Eigen::Matrix3d image_to_plane = Eigen::Matrix3d::Identity();
+    double resolution_mm_per_px = 0.0;
+    double rms_error_mm = 0.0;
+    int views_used = 0;
+    double px_per_mm = 1.0;                     // of the rectified image
+    Eigen::Vector2d rectified_size_mm{0.0, 0.0};
+    std::string date;                           // ISO 8601, UTC
+    std::optional<IdentifiedCurvature> curvature;
+
+    PlaneRectification rectification() const {
+        return PlaneRectification(image_to_plane, image_size, px_per_mm, rectified_size_mm);
+    }
+};
+
+// Why `calibration` cannot be used with a camera whose frames are `frame_size`; empty when
+// it can. A homography is only valid for the image size it was measured at.
+std::string imageSizeMismatch(const CameraCalibration& calibration, cv::Size frame_size);
+
+// The current UTC time as ISO 8601 ("2024-05-01T12:00:00Z"): the calibration's date.
+std::string currentUtcDate();
+
+}  // namespace needlesteer::vision

@@ -1,0 +1,186 @@
+#include "core/vision/tip_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/angles.h"
+
+namespace needlesteer::vision {
+
+const char* toString(TrackState state) {
+    switch (state) {
+        case TrackState::Searching: return "searching";
+        case TrackState::Tracking: return "tracking";
+        case TrackState::Lost: return "lost";
+    }
+    return "?";
+}
+
+TipTracker::TipTracker(const TipTrackerConfig& config, double px_per_mm,
+                       const Configuration& entry)
+    : config_(config),
+      detector_(config.detector, px_per_mm),
+      filter_(config.filter),
+      entry_(entry) {
+    reset(entry);
+}
+
+void TipTracker::reset(const Configuration& entry) {
+    entry_ = entry;
+    state_ = TrackState::Searching;
+    misses_ = 0;
+    speed_known_ = false;
+    speed_mm_per_frame_ = 0.0;
+    frames_since_accepted_ = 0;
+    last_detection_ = NeedleDetection{};
+    const double sigma = config_.entry_sigma_mm;
+    const double sigma_angle = degToRad(config_.entry_sigma_deg);
+    filter_.reset(entry, Eigen::Vector3d(sigma * sigma, sigma * sigma, sigma_angle * sigma_angle)
+                             .asDiagonal());
+    last_accepted_ = entry;
+}
+
+double TipTracker::confidenceOf(const NeedleDetection& d) const {
+    const double threshold = config_.detector.min_contrast;
+    const double min_length = config_.detector.min_visible_length_mm;
+    // Contrast well above the detection threshold, a tip where the darkness stops rather
+    // than fades, and enough needle seen: each in [0, 1].
+    const double contrast = std::clamp((d.contrast - threshold) / threshold, 0.0, 1.0);
+    const double sharpness = 0.5 + 0.5 * d.end_sharpness;
+    const double length = std::clamp(0.5 + 0.5 * (d.visible_length_mm - min_length) / min_length,
+                                     0.0, 1.0);
+    return contrast * sharpness * length;
+}
+
+Eigen::Matrix3d TipTracker::measurementCovariance(const NeedleDetection& d,
+                                                  double confidence) const {
+    const double weak = 1.0 / std::max(confidence, 0.3);
+    const double fitted = std::clamp(d.visible_length_mm, 0.5, config_.detector.heading_fit_mm);
+    const double sigma_mm = config_.measurement_sigma_mm * weak;
+    const double sigma_angle = degToRad(config_.measurement_sigma_deg) * weak *
+                               std::sqrt(config_.detector.heading_fit_mm / fitted);
+    return Eigen::Vector3d(sigma_mm * sigma_mm, sigma_mm * sigma_mm, sigma_angle * sigma_angle)
+        .asDiagonal();
+}
+
+Configuration TipTracker::shaftPointBehind(const Configuration& tip, double kappa,
+                                           double back_mm) const {
+    // The needle follows its tip through the tissue, so the shaft lies on the path the tip
+    // came along: back along the arc of the expected curvature, never before the entry.
+    const double to_entry = (tip.position - entry_.position).norm();
+    const double back = std::min(back_mm, to_entry - 0.5);
+    if (back < 1.0) {
+        return entry_;
+    }
+    Configuration q;
+    q.angle_rad = tip.angle_rad - kappa * back;
+    if (std::abs(kappa * back) < 1e-9) {
+        q.position = tip.position - back * tip.heading();
+    } else {
+        q.position = tip.position - Eigen::Vector2d(std::sin(tip.angle_rad) - std::sin(q.angle_rad),
+                                                    std::cos(q.angle_rad) - std::cos(tip.angle_rad)) /
+                                        kappa;
+    }
+    return q;
+}
+
+TipEstimate TipTracker::update(const cv::Mat& rectified, const InsertionPrior& prior) {
+    TipEstimate out;
+    if (rectified.empty()) {
+        out.state = state_;
+        out.reason = "empty frame";
+        return out;
+    }
+    const cv::Mat* gray = &rectified;
+    if (rectified.channels() == 3) {
+        cv::cvtColor(rectified, gray_, cv::COLOR_BGR2GRAY);
+        gray = &gray_;
+    } else if (rectified.channels() == 4) {
+        cv::cvtColor(rectified, gray_, cv::COLOR_BGRA2GRAY);
+        gray = &gray_;
+    }
+    const double kappa = std::isfinite(prior.curvature_per_mm) ? prior.curvature_per_mm : 0.0;
+    ++frames_since_accepted_;
+
+    NeedleDetection detection;
+    bool gated = false;
+    if (state_ == TrackState::Tracking) {
+        double ds = prior.depth_increment_mm;
+        double sigma_ds = -1.0;  // the filter's default: the robot's depth is known
+        if (!std::isfinite(ds)) {
+            ds = speed_known_ ? speed_mm_per_frame_ : 0.0;
+            sigma_ds = speed_known_ ? 0.5 * std::abs(ds) + 0.3 : 1.0;
+        }
+        filter_.predict(ds, kappa, sigma_ds);
+        const Configuration predicted = filter_.state();
+        detection = detector_.follow(*gray, shaftPointBehind(predicted, kappa, config_.shaft_back_mm),
+                                     kappa);
+        if (!detection.found() && detection.failure != DetectionFailure::LeavesImage) {
+            // Off the shaft (a poor prediction): follow the whole needle from the entry.
+            NeedleDetection from_entry = detector_.follow(*gray, entry_, kappa);
+            if (from_entry.found() || from_entry.failure == DetectionFailure::LeavesImage) {
+                detection = std::move(from_entry);
+            }
+        }
+        gated = true;
+    } else {
+        detection = detector_.follow(*gray, entry_, kappa);
+    }
+
+    if (detection.found()) {
+        out.measured = detection.tip;
+        out.confidence = confidenceOf(detection);
+        const Eigen::Matrix3d r = measurementCovariance(detection, out.confidence);
+        const double d2 = gated ? filter_.mahalanobis2(detection.tip, r) : 0.0;
+        if (out.confidence < config_.min_confidence) {
+            char text[96];
+            std::snprintf(text, sizeof text, "detection too uncertain (confidence %.2f)",
+                          out.confidence);
+            out.reason = text;
+        } else if (d2 > config_.gate_chi2) {
+            char text[128];
+            std::snprintf(text, sizeof text,
+                          "detection inconsistent with the insertion model (Mahalanobis^2 %.1f)",
+                          d2);
+            out.reason = text;
+        } else {
+            if (gated) {
+                filter_.update(detection.tip, r);
+            } else {
+                // (Re)acquired: the filter starts from the measurement itself.
+                filter_.reset(detection.tip, 4.0 * r);
+                speed_known_ = false;
+            }
+            const Configuration now = filter_.state();
+            if (state_ == TrackState::Tracking) {
+                const double progress = (now.position - last_accepted_.position).dot(now.heading()) /
+                                        frames_since_accepted_;
+                speed_mm_per_frame_ =
+                    speed_known_ ? 0.7 * speed_mm_per_frame_ + 0.3 * progress : progress;
+                speed_known_ = true;
+            }
+            last_accepted_ = now;
+            frames_since_accepted_ = 0;
+            state_ = TrackState::Tracking;
+            misses_ = 0;
+            out.found = true;
+        }
+    } else {
+        out.reason = toString(detection.failure);
+    }
+
+    if (!out.found && state_ == TrackState::Tracking && ++misses_ > config_.misses_before_lost) {
+        state_ = TrackState::Lost;
+    }
+    out.state = state_;
+    out.tip = filter_.state();
+    out.covariance = filter_.covariance();
+    out.curvature_per_mm = kappa + filter_.curvatureError();
+    last_detection_ = std::move(detection);
+    return out;
+}
+
+}  // namespace needlesteer::vision

@@ -1,0 +1,99 @@
+#pragma once
+
+#include <limits>
+#include <string>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "core/geometry/configuration.h"
+#include "core/vision/needle_detector.h"
+#include "core/vision/tip_kalman_filter.h"
+
+// Automatic tip tracking, the seed's stated future work (section IV-B: "this interface
+// could be replaced by an image processing module with object tracking"): from each
+// rectified frame, the tip configuration q_tip in plane millimetres with a confidence, for
+// the adaptive replanning exactly as an operator click. It combines the needle detector
+// (one frame) with a Kalman filter whose prior is the insertion model, fed by the caller
+// with the predicted motion since the last frame — never with the simulated truth. When
+// the needle cannot be seen it says so (found = false, then state Lost) rather than
+// guessing.
+namespace needlesteer::vision {
+
+// What the insertion model predicts since the previous frame: the depth the robot inserted
+// and the curvature the plan expects (kappa = kappa_max (1 - DC), (2), signed). A NaN depth
+// means "not known" (e.g. offline video): the tracker then uses its own estimate of the
+// insertion speed with a wide uncertainty.
+struct InsertionPrior {
+    double depth_increment_mm = std::numeric_limits<double>::quiet_NaN();
+    double curvature_per_mm = 0.0;
+};
+
+enum class TrackState {
+    Searching,  // not seen since the start: waiting for the needle to enter at the entry
+    Tracking,   // following it (possibly coasting a few frames without a measurement)
+    Lost,       // no good measurement for too long: searching again from the entry
+};
+
+const char* toString(TrackState state);
+
+struct TipTrackerConfig {
+    NeedleDetectorConfig detector;
+    TipFilterNoise filter;
+    double measurement_sigma_mm = 0.1;
+    double measurement_sigma_deg = 0.6;
+    double entry_sigma_mm = 1.5;       // how well the entry point is known
+    double entry_sigma_deg = 4.0;
+    double shaft_back_mm = 20.0;       // tracking puts the follower this far behind the prediction
+    double gate_chi2 = 16.27;          // 3 dof, 99.9 %
+    double min_confidence = 0.5;
+    int misses_before_lost = 6;
+};
+
+struct TipEstimate {
+    TrackState state = TrackState::Searching;
+    bool found = false;        // a measurement was accepted in this frame
+    Configuration tip;         // filtered q_tip (plane mm, rad); meaningful when found
+    Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
+    // The curvature the needle is following: the prior's plus the filter's learnt error.
+    double curvature_per_mm = 0.0;
+    double confidence = 0.0;   // 0..1, of this frame's measurement
+    Configuration measured;    // this frame's raw detection (when a detection was made)
+    std::string reason;        // why not found
+};
+
+class TipTracker {
+public:
+    // `px_per_mm` of the rectified frames; `entry` is q_init, where the needle enters.
+    TipTracker(const TipTrackerConfig& config, double px_per_mm, const Configuration& entry);
+
+    // Restarts from the entry (a new insertion).
+    void reset(const Configuration& entry);
+
+    // One rectified frame (8-bit BGR or grey) and the insertion model's prediction since
+    // the previous frame.
+    TipEstimate update(const cv::Mat& rectified, const InsertionPrior& prior);
+
+    TrackState state() const { return state_; }
+    const NeedleDetection& lastDetection() const { return last_detection_; }
+
+private:
+    double confidenceOf(const NeedleDetection& detection) const;
+    Eigen::Matrix3d measurementCovariance(const NeedleDetection& detection, double confidence) const;
+    Configuration shaftPointBehind(const Configuration& tip, double curvature, double back_mm) const;
+
+    TipTrackerConfig config_;
+    NeedleDetector detector_;
+    TipKalmanFilter filter_;
+    Configuration entry_;
+    TrackState state_ = TrackState::Searching;
+    int misses_ = 0;
+    double speed_mm_per_frame_ = 0.0;  // own estimate, for a prior without depth
+    bool speed_known_ = false;
+    Configuration last_accepted_;
+    int frames_since_accepted_ = 0;
+    NeedleDetection last_detection_;
+    cv::Mat gray_;
+};
+
+}  // namespace needlesteer::vision

@@ -1,0 +1,432 @@
+#include "hw/camera/phantom_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
+
+#include "core/common/angles.h"
+
+namespace needlesteer::camera {
+namespace {
+
+constexpr int kShift = 8;  // sub-pixel bits of cv::fillPoly coordinates
+constexpr double kShiftScale = 1 << kShift;
+constexpr int kNoiseMargin = 32;  // per-frame offsets into the noise pattern
+
+// Colours (BGR) of what a webcam sees in front of the rig.
+const cv::Vec3f kBackground(62.0F, 58.0F, 55.0F);    // the dark room behind the phantom
+const cv::Vec3f kPhantom(200.0F, 214.0F, 222.0F);    // translucent plastisol, lit
+const cv::Vec3f kObstacleTint(80.0F, 110.0F, 175.0F);  // a red-brown inclusion
+const cv::Vec3f kPaper(236.0F, 238.0F, 236.0F);
+const cv::Vec3f kInk(28.0F, 28.0F, 30.0F);
+
+// splitmix64: a stateless hash, so a frame's noise depends only on seed and index.
+std::uint64_t mix(std::uint64_t x) {
+    x += 0x9E3779B97F4A7C15ULL;
+    x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ULL;
+    x = (x ^ (x >> 27)) * 0x94D049BB133111EBULL;
+    return x ^ (x >> 31);
+}
+
+Eigen::Vector2d project(const Eigen::Matrix3d& h, const Eigen::Vector2d& p) {
+    return (h * p.homogeneous()).hnormalized();
+}
+
+std::vector<cv::Point> toImagePoints(const Eigen::Matrix3d& h,
+                                     const std::vector<Eigen::Vector2d>& plane_mm,
+                                     const cv::Point2d& offset = {0.0, 0.0}) {
+    std::vector<cv::Point> points;
+    points.reserve(plane_mm.size());
+    for (const Eigen::Vector2d& p : plane_mm) {
+        const Eigen::Vector2d q = project(h, p);
+        points.emplace_back(static_cast<int>(std::lround((q.x() - offset.x) * kShiftScale)),
+                            static_cast<int>(std::lround((q.y() - offset.y) * kShiftScale)));
+    }
+    return points;
+}
+
+std::vector<Eigen::Vector2d> outlineOf(const Obstacle& obstacle) {
+    if (const auto* circle = std::get_if<Circle>(&obstacle.shape)) {
+        std::vector<Eigen::Vector2d> points;
+        constexpr int kSegments = 96;
+        for (int i = 0; i < kSegments; ++i) {
+            const double a = 2.0 * kPi * i / kSegments;
+            points.push_back(circle->center +
+                             circle->radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+        }
+        return points;
+    }
+    return std::get<Polygon>(obstacle.shape).vertices;
+}
+
+// Coverage (0..255) of one or more plane polygons, in image space, by 4 x 4 supersampling
+// over their bounding box. (OpenCV's anti-aliased fill widens shapes by about half a pixel,
+// unevenly enough to move chessboard corners by tenths of a pixel.)
+cv::Mat coverage(cv::Size size, const Eigen::Matrix3d& h,
+                 const std::vector<std::vector<Eigen::Vector2d>>& polygons) {
+    constexpr int kFactor = 4;
+    cv::Mat mask = cv::Mat::zeros(size, CV_8UC1);
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+    std::vector<std::vector<Eigen::Vector2d>> projected;
+    for (const auto& polygon : polygons) {
+        if (polygon.size() < 3) {
+            continue;
+        }
+        projected.emplace_back();
+        for (const Eigen::Vector2d& p : polygon) {
+            const Eigen::Vector2d q = project(h, p);
+            projected.back().push_back(q);
+            x0 = std::min(x0, q.x());
+            y0 = std::min(y0, q.y());
+            x1 = std::max(x1, q.x());
+            y1 = std::max(y1, q.y());
+        }
+    }
+    if (projected.empty()) {
+        return mask;
+    }
+    const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::floor(x0)) - 1,
+                                            static_cast<int>(std::floor(y0)) - 1),
+                                  cv::Point(static_cast<int>(std::ceil(x1)) + 2,
+                                            static_cast<int>(std::ceil(y1)) + 2)) &
+                         cv::Rect(cv::Point(0, 0), size);
+    if (box.area() <= 0) {
+        return mask;
+    }
+    // Image pixel c covers [c - 0.5, c + 0.5); its sub-sample q (0..3) has its centre at
+    // c - 0.5 + (q + 0.5) / 4, which is fine pixel 4 (c - box.x) + q.
+    std::vector<std::vector<cv::Point>> fine;
+    for (const auto& polygon : projected) {
+        fine.emplace_back();
+        for (const Eigen::Vector2d& q : polygon) {
+            fine.back().emplace_back(
+                static_cast<int>(std::lround(((q.x() - box.x + 0.5) * kFactor - 0.5) * kShiftScale)),
+                static_cast<int>(std::lround(((q.y() - box.y + 0.5) * kFactor - 0.5) * kShiftScale)));
+        }
+    }
+    cv::Mat big = cv::Mat::zeros(box.height * kFactor, box.width * kFactor, CV_8UC1);
+    cv::fillPoly(big, fine, cv::Scalar(255), cv::LINE_8, kShift);
+    cv::Mat small;
+    cv::resize(big, small, box.size(), 0.0, 0.0, cv::INTER_AREA);
+    small.copyTo(mask(box));
+    return mask;
+}
+
+// img = img (1 - a m) + colour a m, with m the coverage in [0, 1].
+void blend(cv::Mat& img, const cv::Mat& mask, const cv::Vec3f& colour, double alpha) {
+    for (int r = 0; r < img.rows; ++r) {
+        auto* p = img.ptr<cv::Vec3f>(r);
+        const auto* m = mask.ptr<std::uint8_t>(r);
+        for (int c = 0; c < img.cols; ++c) {
+            if (m[c] == 0) {
+                continue;
+            }
+            const float a = static_cast<float>(alpha) * m[c] / 255.0F;
+            p[c] = p[c] * (1.0F - a) + colour * a;
+        }
+    }
+}
+
+// img *= 1 - amount m: light taken away (shadows, bubbles, the needle).
+void darken(cv::Mat& img, const cv::Mat& mask, double amount) {
+    for (int r = 0; r < img.rows; ++r) {
+        auto* p = img.ptr<cv::Vec3f>(r);
+        const auto* m = mask.ptr<std::uint8_t>(r);
+        for (int c = 0; c < img.cols; ++c) {
+            if (m[c] != 0) {
+                p[c] *= 1.0F - static_cast<float>(amount) * m[c] / 255.0F;
+            }
+        }
+    }
+}
+
+bool insidePolygon(const std::vector<Eigen::Vector2d>& polygon, const Eigen::Vector2d& p) {
+    bool inside = false;
+    for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+        const Eigen::Vector2d& a = polygon[i];
+        const Eigen::Vector2d& b = polygon[j];
+        if ((a.y() > p.y()) != (b.y() > p.y()) &&
+            p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+            inside = !inside;
+        }
+    }
+    return inside;
+}
+
+// Coverage of the needle, a band of constant width with flat ends (the tip is where the
+// wire ends), drawn from a distance field: coverage = clamp(0.5 - d, 0, 1) with d the signed
+// distance in pixels from the pixel centre to the band's outline. OpenCV's anti-aliased
+// polygon fill widens shapes by about half a pixel; that is harmless for the phantom and
+// the obstacles, but the tracker is measured against the needle's tip, so the needle gets
+// an unbiased edge. Returns the coverage (CV_32F, 0..1) over `box`, which it sets.
+cv::Mat needleCoverage(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector2d>& centre_mm,
+                       double diameter_mm, double pad_px, cv::Size image_size, cv::Rect& box) {
+    const std::size_t n = centre_mm.size();
+    std::vector<Eigen::Vector2d> c(n);
+    std::vector<double> half_width(n);
+    double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300, widest = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const Eigen::Vector2d tangent =
+            (centre_mm[std::min(i + 1, n - 1)] - centre_mm[i == 0 ? 0 : i - 1]).normalized();
+        const Eigen::Vector2d normal = 0.5 * diameter_mm * Eigen::Vector2d(-tangent.y(), tangent.x());
+        c[i] = project(h, centre_mm[i]);
+        half_width[i] =
+            0.5 * (project(h, centre_mm[i] + normal) - project(h, centre_mm[i] - normal)).norm();
+        widest = std::max(widest, half_width[i]);
+        x0 = std::min(x0, c[i].x());
+        y0 = std::min(y0, c[i].y());
+        x1 = std::max(x1, c[i].x());
+        y1 = std::max(y1, c[i].y());
+    }
+    const double reach = widest + 1.0 + pad_px;
+    box = cv::Rect(cv::Point(static_cast<int>(std::floor(x0 - reach)),
+                             static_cast<int>(std::floor(y0 - reach))),
+                   cv::Point(static_cast<int>(std::ceil(x1 + reach)) + 1,
+                             static_cast<int>(std::ceil(y1 + reach)) + 1)) &
+          cv::Rect(cv::Point(0, 0), image_size);
+    if (box.area() <= 0) {
+        return {};
+    }
+    cv::Mat distance(box.size(), CV_32FC1, cv::Scalar(1e6F));
+    for (std::size_t i = 0; i + 1 < n; ++i) {
+        const Eigen::Vector2d a = c[i];
+        const Eigen::Vector2d b = c[i + 1];
+        const double length = (b - a).norm();
+        if (length < 1e-9) {
+            continue;
+        }
+        const Eigen::Vector2d dir = (b - a) / length;
+        const double hw = 0.5 * (half_width[i] + half_width[i + 1]);
+        const double r = hw + 1.5;
+        const int cx0 = std::max(box.x, static_cast<int>(std::floor(std::min(a.x(), b.x()) - r)));
+        const int cy0 = std::max(box.y, static_cast<int>(std::floor(std::min(a.y(), b.y()) - r)));
+        const int cx1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(std::max(a.x(), b.x()) + r)));
+        const int cy1 = std::min(box.y + box.height - 1, static_cast<int>(std::ceil(std::max(a.y(), b.y()) + r)));
+        const bool first = i == 0;
+        const bool last = i + 2 == n;
+        for (int y = cy0; y <= cy1; ++y) {
+            auto* row = distance.ptr<float>(y - box.y);
+            for (int x = cx0; x <= cx1; ++x) {
+                const Eigen::Vector2d p(x, y);
+                const double u = (p - a).dot(dir);
+                const double lateral = std::abs(dir.x() * (p.y() - a.y()) - dir.y() * (p.x() - a.x()));
+                double d;
+                if (first && u < 0.0) {
+                    d = std::max(lateral - hw, -u);  // flat end at the entry
+                } else if (last && u > length) {
+                    d = std::max(lateral - hw, u - length);  // flat end at the tip
+                } else {
+                    d = (p - (a + std::clamp(u, 0.0, length) * dir)).norm() - hw;
+                }
+                row[x - box.x] = std::min(row[x - box.x], static_cast<float>(d));
+            }
+        }
+    }
+    cv::Mat coverage_mask;
+    cv::Mat(0.5F - distance).copyTo(coverage_mask);
+    cv::min(cv::max(coverage_mask, 0.0F), 1.0F, coverage_mask);
+    return coverage_mask;
+}
+
+}  // namespace
+
+PhantomRenderer::PhantomRenderer(const SimulatedCameraConfig& config)
+    : config_(config), plane_to_image_(config.camera.planeToImage()) {
+    const cv::Size size = config.camera.image_size;
+    if (size.width <= 0 || size.height <= 0 || size.area() > 40'000'000) {
+        throw std::invalid_argument("simulated camera: image size must be positive and at most 40 Mpx");
+    }
+    if (!(config.fps > 0.0) || !(config.camera.distance_mm > 0.0)) {
+        throw std::invalid_argument("simulated camera: frame rate and distance must be positive");
+    }
+    cv::RNG rng(config.seed);
+    cv::Mat gaussian(size.height + kNoiseMargin, (size.width + kNoiseMargin) * 3, CV_32FC1);
+    rng.fill(gaussian, cv::RNG::NORMAL, 0.0, std::max(0.0, config.noise_sigma));
+    gaussian.convertTo(noise_, CV_8SC1);  // saturates at +-127
+    setScene(PhantomScene{});
+}
+
+void PhantomRenderer::setScene(const PhantomScene& scene) {
+    const cv::Size size = config_.camera.image_size;
+    const Eigen::Matrix3d& h = plane_to_image_;
+    const double px_per_mm = config_.camera.focalLengthPx() / config_.camera.distance_mm;
+    needle_diameter_mm_ = scene.needle_diameter_mm;
+    cv::RNG rng(mix(config_.seed ^ 0x5CE4E));
+
+    cv::Mat img(size, CV_32FC3, cv::Scalar(kBackground[0], kBackground[1], kBackground[2]));
+    // A faint gradient on the wall behind.
+    for (int r = 0; r < img.rows; ++r) {
+        auto* p = img.ptr<cv::Vec3f>(r);
+        const float f = 0.85F + 0.3F * static_cast<float>(r) / static_cast<float>(img.rows);
+        for (int c = 0; c < img.cols; ++c) {
+            p[c] *= f;
+        }
+    }
+
+    if (scene.phantom.vertices.size() >= 3) {
+        const cv::Mat block = coverage(size, h, {scene.phantom.vertices});
+        blend(img, block, kPhantom, 0.92);
+        // Plastisol is not uniform: a low-frequency texture of a few percent.
+        cv::Mat coarse(9, 16, CV_32FC1);
+        rng.fill(coarse, cv::RNG::UNIFORM, -1.0, 1.0);
+        cv::Mat texture;
+        cv::resize(coarse, texture, size, 0.0, 0.0, cv::INTER_CUBIC);
+        for (int r = 0; r < img.rows; ++r) {
+            auto* p = img.ptr<cv::Vec3f>(r);
+            const auto* m = block.ptr<std::uint8_t>(r);
+            const auto* t = texture.ptr<float>(r);
+            for (int c = 0; c < img.cols; ++c) {
+                p[c] *= 1.0F + 0.035F * t[c] * m[c] / 255.0F;
+            }
+        }
+        // Small bubbles and PVC grains, faint dark dots.
+        double x0 = 1e300, y0 = 1e300, x1 = -1e300, y1 = -1e300;
+        for (const Eigen::Vector2d& v : scene.phantom.vertices) {
+            x0 = std::min(x0, v.x());
+            y0 = std::min(y0, v.y());
+            x1 = std::max(x1, v.x());
+            y1 = std::max(y1, v.y());
+        }
+        const int specks = static_cast<int>((x1 - x0) * (y1 - y0) / 300.0);
+        cv::Mat dots = cv::Mat::zeros(size, CV_8UC1);
+        for (int i = 0; i < specks; ++i) {
+            const Eigen::Vector2d p(rng.uniform(x0, x1), rng.uniform(y0, y1));
+            if (!insidePolygon(scene.phantom.vertices, p)) {
+                continue;
+            }
+            const Eigen::Vector2d q = project(h, p);
+            const double radius_px = rng.uniform(0.15, 0.4) * px_per_mm;
+            const int level = rng.uniform(60, 130);
+            cv::circle(dots,
+                       cv::Point(static_cast<int>(std::lround(q.x() * kShiftScale)),
+                                 static_cast<int>(std::lround(q.y() * kShiftScale))),
+                       static_cast<int>(std::lround(radius_px * kShiftScale)), cv::Scalar(level),
+                       cv::FILLED, cv::LINE_AA, kShift);
+        }
+        darken(img, dots, 1.0);
+    }
+
+    for (const Obstacle& obstacle : scene.obstacles) {
+        const std::vector<Eigen::Vector2d> outline = outlineOf(obstacle);
+        blend(img, coverage(size, h, {outline}), kObstacleTint, 0.6);
+        cv::Mat rim = cv::Mat::zeros(size, CV_8UC1);
+        cv::polylines(rim, std::vector<std::vector<cv::Point>>{toImagePoints(h, outline)}, true,
+                      cv::Scalar(255), 2, cv::LINE_AA, kShift);
+        darken(img, rim, 0.2);
+    }
+
+    if (scene.show_chessboard) {
+        const BoardPlacement& b = scene.chessboard;
+        const double s = b.spec.square_mm;
+        const Eigen::Rotation2Dd rotation(degToRad(b.angle_deg));
+        const auto to_plane = [&](double bx, double by) {
+            return Eigen::Vector2d(b.origin_mm + rotation * Eigen::Vector2d(bx, by));
+        };
+        // Squares from corner index -1 to cols (rows): (cols + 1) x (rows + 1) squares,
+        // on paper with a margin of 0.8 square.
+        const double m = 0.8 * s;
+        const double x_lo = -s - m, y_lo = -s - m;
+        const double x_hi = b.spec.cols * s + m, y_hi = b.spec.rows * s + m;
+        blend(img,
+              coverage(size, h,
+                       {{to_plane(x_lo, y_lo), to_plane(x_hi, y_lo), to_plane(x_hi, y_hi),
+                         to_plane(x_lo, y_hi)}}),
+              kPaper, 1.0);
+        std::vector<std::vector<Eigen::Vector2d>> black;
+        for (int j = -1; j < b.spec.rows; ++j) {
+            for (int i = -1; i < b.spec.cols; ++i) {
+                if (((i + j) & 1) != 0) {
+                    continue;
+                }
+                black.push_back({to_plane(i * s, j * s), to_plane((i + 1) * s, j * s),
+                                 to_plane((i + 1) * s, (j + 1) * s), to_plane(i * s, (j + 1) * s)});
+            }
+        }
+        blend(img, coverage(size, h, black), kInk, 1.0);
+    }
+
+    for (const Shadow& shadow : scene.shadows) {
+        cv::Mat mask = coverage(size, h, {shadow.region.vertices});
+        const double sigma = std::max(0.5, 0.5 * shadow.softness_mm * px_per_mm);
+        cv::GaussianBlur(mask, mask, cv::Size(0, 0), sigma);
+        darken(img, mask, std::clamp(shadow.darkness, 0.0, 0.95));
+    }
+
+    // Vignetting: the lens loses light towards the corners.
+    const double cx = 0.5 * size.width, cy = 0.5 * size.height;
+    const double r2_max = cx * cx + cy * cy;
+    for (int r = 0; r < img.rows; ++r) {
+        auto* p = img.ptr<cv::Vec3f>(r);
+        for (int c = 0; c < img.cols; ++c) {
+            const double d2 = ((c - cx) * (c - cx) + (r - cy) * (r - cy)) / r2_max;
+            p[c] *= static_cast<float>(1.0 - 0.18 * d2);
+        }
+    }
+    if (config_.blur_sigma_px > 0.0) {
+        cv::GaussianBlur(img, img, cv::Size(0, 0), config_.blur_sigma_px);
+    }
+    img.convertTo(static_layer_, CV_8UC3);
+}
+
+void PhantomRenderer::render(const std::vector<Eigen::Vector2d>& needle_mm, double t_s,
+                             std::int64_t frame_index, cv::Mat& out) const {
+    static_layer_.copyTo(out);
+    const cv::Size size = out.size();
+
+    if (needle_mm.size() >= 2) {
+        const double pad = std::ceil(4.0 * config_.blur_sigma_px) + 1.0;
+        cv::Rect box;
+        cv::Mat mask = needleCoverage(plane_to_image_, needle_mm, needle_diameter_mm_, pad, size, box);
+        if (!mask.empty()) {
+            if (config_.blur_sigma_px > 0.0) {
+                cv::GaussianBlur(mask, mask, cv::Size(0, 0), config_.blur_sigma_px);
+            }
+            const float opacity = static_cast<float>(std::clamp(config_.needle_opacity, 0.0, 1.0));
+            cv::Mat roi = out(box);
+            for (int r = 0; r < roi.rows; ++r) {
+                auto* p = roi.ptr<std::uint8_t>(r);
+                const auto* m = mask.ptr<float>(r);
+                for (int c = 0; c < roi.cols; ++c) {
+                    if (m[c] <= 0.0F) {
+                        continue;
+                    }
+                    const float keep = 1.0F - opacity * m[c];
+                    for (int k = 0; k < 3; ++k) {
+                        p[3 * c + k] = static_cast<std::uint8_t>(p[3 * c + k] * keep + 0.5F);
+                    }
+                }
+            }
+        }
+    }
+
+    // The slow lighting drift (brightness and a left-right gradient) and sensor noise, in
+    // one pass over the frame.
+    const double phase = 2.0 * kPi * t_s / config_.lighting_period_s;
+    const double brightness = 1.0 + config_.lighting_drift * std::sin(phase + 0.7);
+    const double gradient = config_.lighting_drift * std::sin(0.618 * phase);
+    const std::uint64_t h = mix(config_.seed * 0x100000001B3ULL + static_cast<std::uint64_t>(frame_index));
+    const int oy = static_cast<int>(h % kNoiseMargin);
+    const int ox = static_cast<int>((h >> 20) % kNoiseMargin);
+    std::vector<float> gain(static_cast<std::size_t>(size.width) * 3);
+    for (int c = 0; c < size.width; ++c) {
+        const float g = static_cast<float>(
+            brightness * (1.0 + gradient * (static_cast<double>(c) / size.width - 0.5)));
+        gain[3 * static_cast<std::size_t>(c)] = g;
+        gain[3 * static_cast<std::size_t>(c) + 1] = g;
+        gain[3 * static_cast<std::size_t>(c) + 2] = g;
+    }
+    const int n = size.width * 3;
+    for (int r = 0; r < size.height; ++r) {
+        auto* p = out.ptr<std::uint8_t>(r);
+        const auto* z = noise_.ptr<std::int8_t>(r + oy) + 3 * ox;
+        for (int i = 0; i < n; ++i) {
+            const float v = p[i] * gain[static_cast<std::size_t>(i)] + z[i] + 0.5F;
+            p[i] = static_cast<std::uint8_t>(std::clamp(v, 0.0F, 255.0F));
+        }
+    }
+}
+
+}  // namespace needlesteer::camera

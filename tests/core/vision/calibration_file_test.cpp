@@ -1,0 +1,135 @@
+#include "core/vision/calibration_file.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace needlesteer::vision {
+namespace {
+
+CameraCalibration sampleCalibration() {
+    CameraCalibration c;
+    c.camera_id = "/dev/video0";
+    c.image_size = {1280, 720};
+    c.board = {9, 6, 10.0};
+    c.board_origin_mm = {10.0, 12.5};
+    c.image_to_plane << 0.27, 0.003, -112.5, -0.002, 0.268, -31.25, 1.1e-6, -2.3e-6, 1.0;
+    c.resolution_mm_per_px = 0.2701;
+    c.rms_error_mm = 0.061;
+    c.views_used = 3;
+    c.px_per_mm = 4.0;
+    c.rectified_size_mm = {110.0, 160.0};
+    c.date = "2024-05-01T12:00:00Z";
+    return c;
+}
+
+std::string errorOf(const std::string& text, const std::string& name = "cal.json") {
+    try {
+        parseCalibration(text, name);
+    } catch (const CalibrationFileError& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(CalibrationFile, RoundTripsEveryField) {
+    CameraCalibration c = sampleCalibration();
+    c.curvature = IdentifiedCurvature{0.0041, 0.0002, 5};
+    const CameraCalibration back = parseCalibration(calibrationToJson(c), "mem");
+    EXPECT_EQ(back.camera_id, c.camera_id);
+    EXPECT_EQ(back.image_size, c.image_size);
+    EXPECT_EQ(back.board.cols, 9);
+    EXPECT_EQ(back.board.rows, 6);
+    EXPECT_DOUBLE_EQ(back.board.square_mm, 10.0);
+    EXPECT_EQ(back.board_origin_mm, c.board_origin_mm);
+    EXPECT_EQ(back.image_to_plane, c.image_to_plane);  // exact: 17 significant digits
+    EXPECT_DOUBLE_EQ(back.resolution_mm_per_px, c.resolution_mm_per_px);
+    EXPECT_DOUBLE_EQ(back.rms_error_mm, c.rms_error_mm);
+    EXPECT_EQ(back.views_used, 3);
+    EXPECT_DOUBLE_EQ(back.px_per_mm, 4.0);
+    EXPECT_EQ(back.rectified_size_mm, c.rectified_size_mm);
+    EXPECT_EQ(back.date, c.date);
+    ASSERT_TRUE(back.curvature.has_value());
+    EXPECT_DOUBLE_EQ(back.curvature->kappa_max_per_mm, 0.0041);
+    EXPECT_EQ(back.curvature->insertions, 5);
+    EXPECT_NE(calibrationToJson(c).find("\"format\": \"needlesteer.calibration/1\""),
+              std::string::npos);
+}
+
+TEST(CalibrationFile, SavesAndLoadsAFile) {
+    const std::string path = ::testing::TempDir() + "needlesteer_calibration_roundtrip.json";
+    saveCalibration(sampleCalibration(), path);
+    EXPECT_FALSE(std::filesystem::exists(path + ".part"));
+    const CameraCalibration back = loadCalibration(path);
+    EXPECT_EQ(back.image_to_plane, sampleCalibration().image_to_plane);
+    std::remove(path.c_str());
+}
+
+TEST(CalibrationFile, RefusesAMissingOrCorruptFile) {
+    try {
+        loadCalibration("/nonexistent/dir/cal.json");
+        FAIL();
+    } catch (const CalibrationFileError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/cal.json"), std::string::npos);
+        EXPECT_NE(std::string(e.what()).find("cannot open"), std::string::npos);
+    }
+    EXPECT_NE(errorOf("\x89PNG\r\n garbage").find("cal.json: not valid JSON"), std::string::npos);
+    EXPECT_NE(errorOf("[1, 2, 3]").find("expected a JSON object"), std::string::npos);
+}
+
+TEST(CalibrationFile, RefusesATruncatedFile) {
+    const std::string full = calibrationToJson(sampleCalibration());
+    // Cut anywhere: never half-read.
+    for (std::size_t cut : {full.size() / 4, full.size() / 2, full.size() - 3}) {
+        const std::string message = errorOf(full.substr(0, cut));
+        EXPECT_NE(message.find("cal.json: not valid JSON (corrupt or truncated"), std::string::npos)
+            << cut << ": " << message;
+    }
+}
+
+TEST(CalibrationFile, NamesTheKeyThatIsWrong) {
+    const std::string good = calibrationToJson(sampleCalibration());
+    const auto replaced = [&](const std::string& from, const std::string& to) {
+        std::string text = good;
+        const auto at = text.find(from);
+        EXPECT_NE(at, std::string::npos) << from;
+        return text.replace(at, from.size(), to);
+    };
+    EXPECT_NE(errorOf(replaced("needlesteer.calibration/1", "needlesteer.calibration/9"))
+                  .find("key 'format'"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced("\"views_used\"", "\"view_used\"")).find("key 'view_used': expected no such key"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced("\"square_mm\": 10.0", "\"square_mm\": -1")).find("key 'board.square_mm'"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced("1280", "\"1280\"")).find("key 'camera.image_size'"),
+              std::string::npos);
+    EXPECT_NE(errorOf(replaced("\"rms_error_mm\": 0.061,", "")).find("key 'rms_error_mm': expected this key to be present"),
+              std::string::npos);
+    // A singular homography is no rectification.
+    CameraCalibration singular = sampleCalibration();
+    singular.image_to_plane.row(2) = singular.image_to_plane.row(0);
+    EXPECT_NE(errorOf(calibrationToJson(singular)).find("key 'homography': expected an invertible"),
+              std::string::npos);
+    CameraCalibration nan = sampleCalibration();
+    std::string text = calibrationToJson(nan);
+    text.replace(text.find("-112.5"), 6, "null");
+    EXPECT_NE(errorOf(text).find("key 'homography': expected 3 rows of 3 finite numbers"),
+              std::string::npos);
+}
+
+TEST(CalibrationFile, ACalibrationIsOnlyValidForItsImageSize) {
+    const CameraCalibration c = sampleCalibration();
+    EXPECT_TRUE(imageSizeMismatch(c, {1280, 720}).empty());
+    const std::string why = imageSizeMismatch(c, {640, 480});
+    EXPECT_NE(why.find("1280x720"), std::string::npos);
+    EXPECT_NE(why.find("640x480"), std::string::npos);
+    EXPECT_EQ(currentUtcDate().size(), 20U);
+    EXPECT_EQ(currentUtcDate().back(), 'Z');
+}
+
+}  // namespace
+}  // namespace needlesteer::vision
