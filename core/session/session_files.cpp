@@ -1,0 +1,73 @@
+#include "core/session/session_files.h"
+
+#include <algorithm>
+#include <cctype>
+
+#include "core/session/session_error.h"
+
+namespace needlesteer {
+
+namespace {
+
+std::string safeName(const std::string& name) {
+    std::string out;
+    for (const char c : name) {
+        const bool keep =
+            std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-';
+        out += keep ? c : '-';
+    }
+    if (out.empty()) {
+        out = "session";
+    }
+    return out.substr(0, 80);
+}
+
+bool endsWith(const std::string& text, const std::string& suffix) {
+    return text.size() >= suffix.size() &&
+           text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+std::string sessionFileName(std::time_t start, const std::string& scenario_name) {
+    std::tm local{};
+    localtime_r(&start, &local);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+    return std::string(stamp) + "-" + safeName(scenario_name) + kSessionExtension;
+}
+
+std::filesystem::path newSessionPath(const std::filesystem::path& dir,
+                                     const std::string& scenario_name) {
+    std::error_code ec;
+    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir)) {
+        throw SessionError(dir.string() + ": cannot create the session folder (" + ec.message() +
+                           ")");
+    }
+    const std::string name = sessionFileName(std::time(nullptr), scenario_name);
+    const std::string stem = name.substr(0, name.size() - std::string(kSessionExtension).size());
+    std::filesystem::path path = dir / name;
+    for (int n = 2; std::filesystem::exists(path); ++n) {
+        path = dir / (stem + "-" + std::to_string(n) + kSessionExtension);
+    }
+    return path;
+}
+
+std::vector<std::filesystem::path> listSessionFiles(const std::filesystem::path& dir) {
+    std::error_code ec;
+    if (!std::filesystem::is_directory(dir, ec)) {
+        throw SessionError(dir.string() + ": not a folder (expected a folder of sessions)");
+    }
+    std::vector<std::filesystem::path> files;
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+        if (entry.is_regular_file() &&
+            endsWith(entry.path().filename().string(), kSessionExtension)) {
+            files.push_back(entry.path());
+        }
+    }
+    std::sort(files.begin(), files.end());
+    return files;
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,28 @@
+#pragma once
+
+#include <ctime>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+// Where sessions live: one file per insertion, DIR/<yyyymmdd-hhmmss>-<scenario>.nsession.sqlite
+// (local time of the start, the scenario name reduced to [A-Za-z0-9._-]). An interrupted
+// session may have its SQLite companions beside it (-wal, -shm) and a stale "-lock".
+namespace needlesteer {
+
+inline constexpr const char* kSessionExtension = ".nsession.sqlite";
+
+// "20240501-123456-paper-single-arc.nsession.sqlite" for a start at `start` (local time).
+std::string sessionFileName(std::time_t start, const std::string& scenario_name);
+
+// A fresh path in `dir` (created if missing) for a session starting now; "-2", "-3", ... is
+// appended when two sessions start within the same second. Throws SessionError when the
+// folder cannot be created.
+std::filesystem::path newSessionPath(const std::filesystem::path& dir,
+                                     const std::string& scenario_name);
+
+// The session files directly in `dir`, oldest name first. Throws SessionError when `dir` is
+// not a folder.
+std::vector<std::filesystem::path> listSessionFiles(const std::filesystem::path& dir);
+
+}  // namespace needlesteer
