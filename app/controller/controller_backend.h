@@ -1,0 +1,26 @@
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "app/controller/controller_options.h"
+#include "app/controller/event_log.h"
+#include "hw/link/steering_backend.h"
+
+// A robot backend of the controller process: the steering control loop on its real-time
+// thread over one robot (the simulated Viper s650 by default, --robot).
+namespace needlesteer::controller {
+
+class ControllerBackend : public link::SteeringBackend {
+  public:
+    // Holds the motion, then stops the control thread and the robot (on exit).
+    virtual void shutdown() = 0;
+    virtual std::string description() const = 0;
+};
+
+// Builds the backend --robot names, its control loop running at --rate; nullptr with
+// `error` when it cannot be built.
+std::unique_ptr<ControllerBackend> makeBackend(const ControllerOptions& options, EventLog& log,
+                                               std::string& error);
+
+}  // namespace needlesteer::controller

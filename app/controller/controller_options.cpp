@@ -1,0 +1,117 @@
+#include "app/controller/controller_options.h"
+
+#include <sys/stat.h>
+
+#include <fstream>
+
+#include "app/cli/arguments.h"
+#include "core/scenario/scenario_loader.h"
+
+namespace needlesteer::controller {
+
+namespace {
+
+constexpr std::size_t kMinTokenLength = 16;
+constexpr double kMinRateHz = 100.0;   // the duty-cycle FSM needs ms-scale steps
+constexpr double kMaxRateHz = 4000.0;  // beyond what the Viper's servo interface takes
+
+cli::Arguments declare() {
+    cli::Arguments a;
+    a.option("listen", true, "ADDR:PORT to serve the console on (default 127.0.0.1:18944)")
+        .option("token-file", true, "file holding the token a console must send to connect")
+        .option("rate", true, "control loop rate in Hz (default 1000)")
+        .option("robot", true, "robot backend: simulated (default)")
+        .option("scenario", true, "scenario JSON the simulated rig is built from")
+        .option("log", true, "append state changes and link events to this file")
+        .option("help", false, "show this help and exit");
+    return a;
+}
+
+}  // namespace
+
+std::string controllerUsage() {
+    return "Usage: needlesteer-controller [--listen ADDR:PORT] [--token-file FILE] [--rate HZ]\n"
+           "                              [--robot NAME] [--scenario FILE] [--log FILE]\n"
+           "\n"
+           "Runs the steering control loop over a robot backend and serves one console at a\n"
+           "time over OpenIGTLink (docs/controller-protocol.md). State changes go to stderr.\n"
+           "\n"
+           "Options:\n" +
+           declare().help();
+}
+
+std::string readTokenFile(const std::string& path) {
+    struct stat info {};
+    if (::stat(path.c_str(), &info) != 0) {
+        throw cli::UsageError("--token-file " + path + ": no such file");
+    }
+    if ((info.st_mode & (S_IRWXG | S_IRWXO)) != 0) {
+        throw cli::UsageError("--token-file " + path +
+                              ": readable by others; expected owner-only access (chmod 600)");
+    }
+    std::ifstream in(path);
+    std::string token;
+    std::getline(in, token);
+    const auto first = token.find_first_not_of(" \t\r\n");
+    const auto last = token.find_last_not_of(" \t\r\n");
+    token = first == std::string::npos ? "" : token.substr(first, last - first + 1);
+    if (token.size() < kMinTokenLength) {
+        throw cli::UsageError("--token-file " + path + ": the token has " +
+                              std::to_string(token.size()) + " characters; expected at least " +
+                              std::to_string(kMinTokenLength) + " on its first line");
+    }
+    return token;
+}
+
+ControllerOptions parseControllerOptions(const std::vector<std::string>& args) {
+    cli::Arguments a = declare();
+    a.parse(args);
+    ControllerOptions o;
+    if (!a.positional().empty()) {
+        throw cli::UsageError("unexpected argument '" + a.positional().front() +
+                              "'; expected only options (see --help)");
+    }
+    o.help = a.has("help");
+    if (const auto listen = a.value("listen")) {
+        std::string error;
+        const auto endpoint = link::parseEndpoint(*listen, error);
+        if (!endpoint) {
+            throw cli::UsageError("--listen: " + error);
+        }
+        o.listen = *endpoint;
+    }
+    o.rate_hz = a.number("rate", o.rate_hz);
+    if (o.rate_hz < kMinRateHz || o.rate_hz > kMaxRateHz) {
+        throw cli::UsageError("--rate " + *a.value("rate") + ": expected " +
+                              std::to_string(static_cast<int>(kMinRateHz)) + " to " +
+                              std::to_string(static_cast<int>(kMaxRateHz)) + " Hz");
+    }
+    o.robot = a.value("robot").value_or(o.robot);
+    if (o.robot != "simulated") {
+        throw cli::UsageError("--robot " + o.robot + ": unknown backend; expected: simulated");
+    }
+    o.scenario_file = a.value("scenario");
+    if (o.scenario_file) {
+        try {
+            o.scenario = loadScenarioFile(*o.scenario_file);
+        } catch (const ScenarioError& e) {
+            throw cli::UsageError(std::string("--scenario: ") + e.what());
+        }
+        if (!o.scenario->simulation) {
+            throw cli::UsageError("--scenario " + *o.scenario_file +
+                                  ": no simulation block; the simulated rig needs one");
+        }
+    }
+    o.log_file = a.value("log");
+    o.token_file = a.value("token-file");
+    if (o.token_file) {
+        o.token = readTokenFile(*o.token_file);
+    }
+    if (!link::isLoopback(o.listen.host) && o.token.empty()) {
+        throw cli::UsageError("--listen " + o.listen.toString() +
+                              ": listening beyond loopback needs --token-file");
+    }
+    return o;
+}
+
+}  // namespace needlesteer::controller

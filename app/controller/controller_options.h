@@ -1,0 +1,43 @@
+#pragma once
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/scenario/scenario.h"
+#include "hw/link/endpoint.h"
+
+// The command line of `needlesteer-controller`:
+//   --listen ADDR:PORT   where to serve the console (default 127.0.0.1:18944); an address
+//                        other than loopback needs --token-file
+//   --token-file FILE    the shared secret a console must send in `auth` (16 characters
+//                        at least, the file readable by its owner only)
+//   --rate HZ            control loop rate (default 1000)
+//   --robot NAME         robot backend (default: simulated, the simulated Viper s650)
+//   --scenario FILE      the scenario the simulated rig is built from (default: the
+//                        simulation defaults)
+//   --log FILE           append every state change and link event to FILE
+namespace needlesteer::controller {
+
+struct ControllerOptions {
+    link::Endpoint listen{"127.0.0.1", link::kDefaultIgtlPort};
+    std::string token;  // read from --token-file; empty without one
+    std::optional<std::string> token_file;
+    double rate_hz = 1000.0;
+    std::string robot = "simulated";
+    std::optional<std::string> scenario_file;
+    std::optional<Scenario> scenario;  // loaded from scenario_file
+    std::optional<std::string> log_file;
+    bool help = false;
+};
+
+// Parses the arguments (without the program name). Throws cli::UsageError naming the
+// option and what was expected.
+ControllerOptions parseControllerOptions(const std::vector<std::string>& args);
+std::string controllerUsage();
+
+// Reads a token file: its first line, without surrounding white space. Throws
+// cli::UsageError when the file is missing, too short, or readable by others.
+std::string readTokenFile(const std::string& path);
+
+}  // namespace needlesteer::controller

@@ -1,0 +1,24 @@
+#pragma once
+
+#include <fstream>
+#include <optional>
+#include <ostream>
+#include <string>
+
+// The controller's event log: every state change and link event as one time-stamped line,
+// on stderr and, with --log, appended to a file (flushed per line, so a crash loses none).
+namespace needlesteer::controller {
+
+class EventLog {
+  public:
+    explicit EventLog(std::ostream& err) : err_(err) {}
+    // Opens the --log file; false with `error` when it cannot be appended to.
+    bool openFile(const std::string& path, std::string& error);
+    void write(const std::string& line);
+
+  private:
+    std::ostream& err_;
+    std::ofstream file_;
+};
+
+}  // namespace needlesteer::controller

@@ -1,0 +1,143 @@
+#pragma once
+
+#include <fcntl.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstring>
+#include <optional>
+#include <regex>
+#include <string>
+#include <vector>
+
+// Runs the real `needlesteer-controller` executable as a child process with its stderr on
+// a pipe, for the process-level tests. Every wait is bounded; the destructor kills and
+// reaps a child still running.
+namespace needlesteer::controller::testing {
+
+class ControllerProcess {
+  public:
+    explicit ControllerProcess(const std::vector<std::string>& args) {
+        int pipe_fds[2];
+        if (::pipe(pipe_fds) != 0) {
+            return;
+        }
+        pid_ = ::fork();
+        if (pid_ == 0) {
+            ::dup2(pipe_fds[1], STDERR_FILENO);
+            ::close(pipe_fds[0]);
+            ::close(pipe_fds[1]);
+            std::vector<char*> argv;
+            std::string exe = NEEDLESTEER_CONTROLLER_EXE;
+            argv.push_back(exe.data());
+            std::vector<std::string> copy = args;
+            for (auto& a : copy) {
+                argv.push_back(a.data());
+            }
+            argv.push_back(nullptr);
+            ::execv(exe.c_str(), argv.data());
+            ::_exit(127);
+        }
+        ::close(pipe_fds[1]);
+        err_fd_ = pipe_fds[0];
+        ::fcntl(err_fd_, F_SETFL, O_NONBLOCK);
+    }
+    ~ControllerProcess() {
+        if (pid_ > 0 && !exit_code_) {
+            ::kill(pid_, SIGKILL);
+            int status = 0;
+            ::waitpid(pid_, &status, 0);
+        }
+        if (err_fd_ >= 0) {
+            ::close(err_fd_);
+        }
+    }
+    ControllerProcess(const ControllerProcess&) = delete;
+    ControllerProcess& operator=(const ControllerProcess&) = delete;
+
+    pid_t pid() const { return pid_; }
+
+    // Reads stderr until a line matches `pattern` (returns the match) or `timeout_s` passes.
+    std::optional<std::smatch> waitForLine(const std::string& pattern, double timeout_s) {
+        const std::regex re(pattern);
+        const auto deadline =
+            std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+        for (;;) {
+            std::size_t newline;
+            while ((newline = pending_.find('\n')) != std::string::npos) {
+                lines_.push_back(pending_.substr(0, newline));
+                pending_.erase(0, newline + 1);
+            }
+            for (; scanned_ < lines_.size(); ++scanned_) {
+                std::smatch match;
+                if (std::regex_search(lines_[scanned_], match, re)) {
+                    ++scanned_;
+                    return match;
+                }
+            }
+            const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+                deadline - std::chrono::steady_clock::now());
+            if (left.count() <= 0 || !readSome(static_cast<int>(left.count()))) {
+                return std::nullopt;
+            }
+        }
+    }
+
+    // Waits for the child to exit; its exit code, or nullopt on time-out.
+    std::optional<int> waitForExit(double timeout_s) {
+        const auto deadline =
+            std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+        while (!exit_code_ && std::chrono::steady_clock::now() < deadline) {
+            int status = 0;
+            if (::waitpid(pid_, &status, WNOHANG) == pid_) {
+                exit_code_ = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+                break;
+            }
+            readSome(10);
+        }
+        while (readSome(0)) {
+        }
+        std::size_t newline;
+        while ((newline = pending_.find('\n')) != std::string::npos) {
+            lines_.push_back(pending_.substr(0, newline));
+            pending_.erase(0, newline + 1);
+        }
+        return exit_code_;
+    }
+
+    const std::vector<std::string>& lines() const { return lines_; }
+    std::string allOutput() const {
+        std::string all;
+        for (const auto& l : lines_) {
+            all += l + "\n";
+        }
+        return all + pending_;
+    }
+
+  private:
+    bool readSome(int timeout_ms) {
+        pollfd p{err_fd_, POLLIN, 0};
+        if (::poll(&p, 1, timeout_ms) <= 0) {
+            return timeout_ms > 0;  // a quiet interval is not the end of the stream
+        }
+        char buffer[4096];
+        const ssize_t n = ::read(err_fd_, buffer, sizeof buffer);
+        if (n <= 0) {
+            return false;
+        }
+        pending_.append(buffer, static_cast<std::size_t>(n));
+        return true;
+    }
+
+    pid_t pid_ = -1;
+    int err_fd_ = -1;
+    std::optional<int> exit_code_;
+    std::string pending_;
+    std::vector<std::string> lines_;
+    std::size_t scanned_ = 0;
+};
+
+}  // namespace needlesteer::controller::testing
