@@ -1,0 +1,29 @@
+#pragma once
+
+#include <QMetaType>
+#include <QString>
+
+namespace needlesteer::widgets {
+
+// The click tools of the plane view: the seed's initialisation step (workspace, obstacles,
+// entry point and angle, target) and, during the insertion, the tip correction that feeds
+// the adaptive replanning (section IV-B).
+enum class PlaneTool {
+    Select,            // move, resize and delete what is drawn
+    Pan,               // drag the view
+    WorkspaceRect,     // drag corner to corner
+    WorkspacePolygon,  // click corners, close on the first one
+    CircleObstacle,    // press at the centre, drag the radius
+    PolygonObstacle,   // click corners, close on the first one
+    Entry,             // press at the entry point, drag its angle
+    Target,            // click the target, drag its radius
+    TipCorrection,     // press on the tip, drag its orientation
+};
+
+QString toolName(PlaneTool tool);
+// One sentence: what to do with the tool.
+QString toolHint(PlaneTool tool);
+
+}  // namespace needlesteer::widgets
+
+Q_DECLARE_METATYPE(needlesteer::widgets::PlaneTool)

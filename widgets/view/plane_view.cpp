@@ -1,0 +1,268 @@
+#include "widgets/view/plane_view.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <QKeyEvent>
+#include <QPainter>
+#include <QWheelEvent>
+
+#include "widgets/view/tool_cursors.h"
+
+namespace needlesteer::widgets {
+
+PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
+    : QWidget(parent), document_(document) {
+    registerCoreMetaTypes();
+    qRegisterMetaType<PlaneTool>("needlesteer::widgets::PlaneTool");
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setAttribute(Qt::WA_OpaquePaintEvent);
+    setMinimumSize(320, 240);
+    frame_timer_.setInterval(kRepaintIntervalMs);
+    connect(&frame_timer_, &QTimer::timeout, this, &PlaneView::onFrameTimer);
+    connect(document_, &ScenarioDocument::changed, this, [this](ScenarioPart part) {
+        preview_.reset();
+        ++scenario_revision_;
+        if (part == ScenarioPart::Whole) {
+            cancelGesture();
+            clearSelection();
+            fitted_ = false;
+            if (isVisible()) {
+                fitToScene();
+            }
+        }
+        const int n = static_cast<int>(document_->scenario().obstacles.size());
+        if (selection_.kind == PlaneSelection::Kind::Obstacle && selection_.index >= n) {
+            clearSelection();
+        }
+        update();
+    });
+    setTool(PlaneTool::Select);
+}
+
+void PlaneView::setTool(PlaneTool tool) {
+    const bool changed = tool != tool_;
+    cancelGesture();
+    tool_ = tool;
+    if (tool_ != PlaneTool::Select) {
+        clearSelection();
+    }
+    setCursor(toolCursor(tool_));
+    emit hintChanged(toolHint(tool_));
+    if (changed) {
+        emit toolChanged(tool_);
+    }
+    update();
+}
+
+void PlaneView::cancelGesture() {
+    drag_ = DragState{};
+    preview_.reset();
+    ++scenario_revision_;
+    gesture_ = GesturePreview{};
+    update();
+}
+
+bool PlaneView::gestureInProgress() const {
+    return drag_.kind != Drag::None || !gesture_.polygon.empty();
+}
+
+void PlaneView::clearSelection() {
+    selection_ = PlaneSelection{};
+    update();
+}
+
+void PlaneView::setCameraFrame(const QImage& rectified, double px_per_mm) {
+    camera_frame_ = rectified;
+    camera_px_per_mm_ = px_per_mm > 0.0 ? px_per_mm : 1.0;
+    requestRepaint();
+}
+
+void PlaneView::clearCameraFrame() {
+    camera_frame_ = QImage();
+    requestRepaint();
+}
+
+void PlaneView::setCurrentPlan(const Polyline& path, bool reaches_target) {
+    overlays_.current_path = path;
+    overlays_.current_path_reaches_target = reaches_target;
+    requestRepaint();
+}
+
+void PlaneView::setEarlierPlans(const std::vector<Polyline>& paths) {
+    overlays_.earlier_paths = paths;
+    requestRepaint();
+}
+
+void PlaneView::setTree(const std::vector<TreeEdge>& tree) {
+    overlays_.tree = tree;
+    requestRepaint();
+}
+
+void PlaneView::setShowTree(bool show) {
+    show_tree_ = show;
+    requestRepaint();
+}
+
+void PlaneView::setPredictedTip(const std::optional<Configuration>& tip) {
+    overlays_.predicted_tip = tip;
+    requestRepaint();
+}
+
+void PlaneView::setMeasuredTip(const std::optional<Configuration>& tip, bool tracked) {
+    overlays_.measured_tip = tip;
+    overlays_.measured_tip_tracked = tracked;
+    requestRepaint();
+}
+
+void PlaneView::setNeedleTrace(const Polyline& trace) {
+    overlays_.needle_trace = trace;
+    requestRepaint();
+}
+
+void PlaneView::clearOverlays() {
+    overlays_ = PlaneOverlays{};
+    requestRepaint();
+}
+
+void PlaneView::requestRepaint() {
+    dirty_ = true;
+    if (!frame_timer_.isActive()) {
+        frame_timer_.start();
+    }
+}
+
+void PlaneView::onFrameTimer() {
+    if (!dirty_) {
+        frame_timer_.stop();  // idle: no timer wake-ups until new data arrives
+        return;
+    }
+    dirty_ = false;
+    update();
+}
+
+const Scenario& PlaneView::shownScenario() const {
+    return preview_ ? *preview_ : document_->scenario();
+}
+
+QRectF PlaneView::sceneBounds() const {
+    const Scenario& s = document_->scenario();
+    QRectF bounds;
+    for (const auto& v : s.workspace.polygon.vertices) {
+        bounds = bounds.united(QRectF(QPointF(v.x(), v.y()), QSizeF(1e-6, 1e-6)));
+    }
+    const auto add = [&bounds](const Eigen::Vector2d& p) {
+        bounds = bounds.united(QRectF(QPointF(p.x(), p.y()), QSizeF(1e-6, 1e-6)));
+    };
+    add(s.entry.position);
+    add(s.target.position);
+    if (bounds.width() < 10.0 || bounds.height() < 10.0) {
+        bounds = bounds.adjusted(-20, -20, 20, 20);
+    }
+    return bounds.adjusted(-8, -8, 8, 8);  // the phantom slab around the workspace
+}
+
+void PlaneView::fitToScene() {
+    transform_.fit(sceneBounds(), QSizeF(size()), 24.0);
+    fitted_ = true;
+    update();
+}
+
+void PlaneView::zoomBy(double factor) {
+    transform_.zoomAround(QPointF(width() / 2.0, height() / 2.0), factor);
+    update();
+}
+
+QPoint PlaneView::widgetPoint(const Eigen::Vector2d& mm) const {
+    return transform_.toWidget(mm).toPoint();
+}
+
+const PlaneGeometry& PlaneView::geometry(const QSize& size) const {
+    const GeometryKey key{scenario_revision_, transform_.scale(), transform_.offset(), size};
+    if (!(key == geometry_key_)) {
+        geometry_ = buildPlaneGeometry(transform_, size, shownScenario());
+        geometry_key_ = key;
+    }
+    return geometry_;
+}
+
+void PlaneView::render(QPainter& painter, const QSize& size) const {
+    PlaneScene scene;
+    scene.scenario = &shownScenario();
+    scene.geometry = &geometry(size);
+    scene.overlays = &overlays_;
+    scene.camera_frame = camera_frame_.isNull() ? nullptr : &camera_frame_;
+    scene.camera_px_per_mm = camera_px_per_mm_;
+    scene.show_tree = show_tree_;
+    scene.selection = selection_;
+    scene.gesture = gesture_;
+    scene.hint = toolHint(tool_);
+    scene.cursor_mm = cursor_mm_;
+    paintPlaneScene(painter, transform_, size, scene);
+}
+
+void PlaneView::paintEvent(QPaintEvent*) {
+    QElapsedTimer timer;
+    timer.start();
+    QPainter painter(this);
+    render(painter, size());
+    ++paint_count_;
+    last_paint_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+}
+
+void PlaneView::resizeEvent(QResizeEvent*) {
+    if (!fitted_) {
+        fitToScene();
+    }
+}
+
+void PlaneView::showEvent(QShowEvent*) {
+    if (!fitted_) {
+        fitToScene();
+    }
+}
+
+void PlaneView::leaveEvent(QEvent*) {
+    cursor_mm_.reset();
+    update();
+}
+
+void PlaneView::wheelEvent(QWheelEvent* event) {
+    const double steps = event->angleDelta().y() / 120.0;
+    transform_.zoomAround(event->position(), std::pow(1.15, steps));
+    update();
+    event->accept();
+}
+
+void PlaneView::keyPressEvent(QKeyEvent* event) {
+    const double step = (event->modifiers() & Qt::ShiftModifier) ? 5.0 : 0.5;
+    switch (event->key()) {
+        case Qt::Key_Delete:
+        case Qt::Key_Backspace:
+            if (!gesture_.polygon.empty()) {
+                gesture_.polygon.pop_back();  // take back the last corner
+                update();
+            } else {
+                deleteSelection();
+            }
+            return;
+        case Qt::Key_Return:
+        case Qt::Key_Enter: closePolygon(); return;
+        case Qt::Key_Left: nudgeSelection({-step, 0.0}); return;
+        case Qt::Key_Right: nudgeSelection({step, 0.0}); return;
+        case Qt::Key_Up: nudgeSelection({0.0, -step}); return;
+        case Qt::Key_Down: nudgeSelection({0.0, step}); return;
+        case Qt::Key_Plus:
+        case Qt::Key_Equal: zoomBy(1.25); return;
+        case Qt::Key_Minus: zoomBy(1.0 / 1.25); return;
+        case Qt::Key_Home: fitToScene(); return;
+        default: QWidget::keyPressEvent(event);
+    }
+}
+
+void PlaneView::refuse(const QString& why) {
+    emit editRefused(why);
+}
+
+}  // namespace needlesteer::widgets

@@ -1,0 +1,192 @@
+#pragma once
+
+#include <optional>
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QTimer>
+#include <QWidget>
+
+#include "core/scenario/scenario.h"
+#include "widgets/common/core_metatypes.h"
+#include "widgets/common/scenario_document.h"
+#include "widgets/view/plane_overlays.h"
+#include "widgets/view/plane_painter.h"
+#include "widgets/view/plane_tool.h"
+#include "widgets/view/view_transform.h"
+
+namespace needlesteer::widgets {
+
+// The central view of the console: the rectified camera frame in plane millimetres with
+// the scenario and the live overlays drawn over it, and the click tools that edit the
+// scenario (through the document's undo stack) or correct the tip.
+//
+// Data setters only store and mark the view dirty; a 30 Hz timer repaints, so telemetry
+// or frames arriving at any rate never cost more than 30 paints a second. Operator input
+// repaints at once.
+class PlaneView : public QWidget {
+    Q_OBJECT
+
+public:
+    static constexpr int kRepaintIntervalMs = 33;  // at most ~30 Hz from data
+
+    explicit PlaneView(ScenarioDocument* document, QWidget* parent = nullptr);
+
+    // Tools.
+    void setTool(PlaneTool tool);
+    PlaneTool tool() const { return tool_; }
+    void setSnapping(bool on) { snapping_ = on; }
+    bool snapping() const { return snapping_; }
+    void setGridStepMm(double step_mm) { grid_step_mm_ = step_mm > 0.0 ? step_mm : 1.0; }
+    // During an insertion the entry cannot move: the Select tool leaves it alone.
+    void setEntryLocked(bool locked) { entry_locked_ = locked; }
+    bool entryLocked() const { return entry_locked_; }
+    // Abandons a drawing or drag in progress (the console's Stop also calls it).
+    void cancelGesture();
+    bool gestureInProgress() const;
+
+    // Camera: a rectified frame whose pixel (0, 0) is plane (0, 0), at `px_per_mm`.
+    void setCameraFrame(const QImage& rectified, double px_per_mm);
+    void clearCameraFrame();
+    bool hasCameraFrame() const { return !camera_frame_.isNull(); }
+
+    // Overlays (plane mm).
+    void setCurrentPlan(const Polyline& path, bool reaches_target);
+    void setEarlierPlans(const std::vector<Polyline>& paths);
+    void setTree(const std::vector<TreeEdge>& tree);
+    void setShowTree(bool show);
+    bool showTree() const { return show_tree_; }
+    void setPredictedTip(const std::optional<Configuration>& tip);
+    void setMeasuredTip(const std::optional<Configuration>& tip, bool tracked);
+    void setNeedleTrace(const Polyline& trace);
+    void clearOverlays();
+    const PlaneOverlays& overlays() const { return overlays_; }
+
+    // View.
+    void fitToScene();
+    void zoomBy(double factor);
+    const ViewTransform& viewTransform() const { return transform_; }
+    QPoint widgetPoint(const Eigen::Vector2d& mm) const;
+    PlaneSelection selection() const { return selection_; }
+    void clearSelection();
+
+    // Draws the current frame into any painter (screenshots, the render benchmark).
+    void render(QPainter& painter, const QSize& size) const;
+    // Paints so far and the last paint's duration (diagnostics panel).
+    int paintCount() const { return paint_count_; }
+    double lastPaintMs() const { return last_paint_ms_; }
+
+signals:
+    // The operator gave the tip's position and orientation (tip correction tool).
+    void tipCorrected(const needlesteer::Configuration& tip);
+    void toolChanged(needlesteer::widgets::PlaneTool tool);
+    void hintChanged(const QString& hint);
+    void editRefused(const QString& why);
+    void cursorMoved(double x_mm, double y_mm);
+
+protected:
+    void paintEvent(QPaintEvent* event) override;
+    void mousePressEvent(QMouseEvent* event) override;
+    void mouseMoveEvent(QMouseEvent* event) override;
+    void mouseReleaseEvent(QMouseEvent* event) override;
+    void mouseDoubleClickEvent(QMouseEvent* event) override;
+    void wheelEvent(QWheelEvent* event) override;
+    void keyPressEvent(QKeyEvent* event) override;
+    void resizeEvent(QResizeEvent* event) override;
+    void showEvent(QShowEvent* event) override;
+    void leaveEvent(QEvent* event) override;
+
+private:
+    // What a press in the Select tool grabbed.
+    enum class Drag {
+        None,
+        Pan,
+        DrawRect,
+        DrawCircle,
+        PlaceEntry,
+        PlaceTarget,
+        PlaceTip,
+        MoveEntry,
+        TurnEntry,
+        MoveTarget,
+        ResizeTarget,
+        MoveObstacle,
+        ResizeCircle,
+        MoveObstacleVertex,
+        MoveWorkspaceVertex,
+    };
+    struct Hit {
+        Drag drag = Drag::None;
+        int index = -1;   // obstacle
+        int vertex = -1;  // polygon corner
+    };
+    struct DragState {
+        Drag kind = Drag::None;
+        QPointF press_px;
+        QPointF last_px;
+        Eigen::Vector2d press_mm{0.0, 0.0};
+        int index = -1;
+        int vertex = -1;
+        bool moved = false;  // beyond the click tolerance
+    };
+
+    const Scenario& shownScenario() const;
+    Hit hitTest(const QPointF& px) const;
+    Eigen::Vector2d planePoint(const QPointF& px) const;  // snapped when snapping is on
+    double snapAngle(double rad) const;
+    void beginDrag(Drag kind, const QPointF& px, int index = -1, int vertex = -1);
+    void updateDrag(const QPointF& px);
+    void finishDrag(const QPointF& px);
+    void previewDrag(const QPointF& px);
+    void commitDrag(const QPointF& px);
+    void addPolygonCorner(const QPointF& px);
+    void closePolygon();
+    void nudgeSelection(const Eigen::Vector2d& delta_mm);
+    void deleteSelection();
+    void updateCursor(const QPointF& px);
+    void refuse(const QString& why);
+    void requestRepaint();
+    void onFrameTimer();
+    QRectF sceneBounds() const;
+
+    ScenarioDocument* document_;
+    PlaneTool tool_ = PlaneTool::Select;
+    bool entry_locked_ = false;
+    bool snapping_ = false;  // off by default: the operator clicks what the camera shows
+    double grid_step_mm_ = 1.0;
+    ViewTransform transform_;
+    bool fitted_ = false;
+
+    QImage camera_frame_;
+    double camera_px_per_mm_ = 1.0;
+    PlaneOverlays overlays_;
+    bool show_tree_ = false;
+
+    PlaneSelection selection_;
+    DragState drag_;
+    std::optional<Scenario> preview_;  // the scenario as the drag in progress would leave it
+    GesturePreview gesture_;
+    std::optional<Eigen::Vector2d> cursor_mm_;
+
+    // The scenario's widget-space paths, rebuilt when the shown scenario, zoom or size change.
+    struct GeometryKey {
+        std::uint64_t revision = ~0ULL;
+        double scale = 0.0;
+        QPointF offset;
+        QSize size;
+        bool operator==(const GeometryKey& o) const {
+            return revision == o.revision && scale == o.scale && offset == o.offset && size == o.size;
+        }
+    };
+    const PlaneGeometry& geometry(const QSize& size) const;
+    std::uint64_t scenario_revision_ = 0;  // bumped on every document change and preview
+    mutable GeometryKey geometry_key_;
+    mutable PlaneGeometry geometry_;
+
+    QTimer frame_timer_;
+    bool dirty_ = false;
+    int paint_count_ = 0;
+    double last_paint_ms_ = 0.0;
+};
+
+}  // namespace needlesteer::widgets
