@@ -3,11 +3,19 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/arguments.h"
 #include "app/cli/commands.h"
+#include "app/console/console_options.h"
+#include "app/console/console_parts.h"
 #include "app/console/main_window.h"
+#include "app/console/scenario_files.h"
+#include "widgets/common/console_style.h"
 
 // `needlesteer COMMAND ...` runs a command-line command without a display; `--help` and
-// `--version` need no display either; anything else opens the operator console.
+// `--version` need no display either; anything else opens the operator console:
+// `needlesteer [--config FILE] [SCENARIO.json]`. The configuration and the scenario are
+// checked before any window opens, so a bad file is a one-line error (exit 2), not a
+// console that half works.
 int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
     if (!args.empty()) {
@@ -29,10 +37,38 @@ int main(int argc, char** argv) {
         }
     }
 
+    namespace console = needlesteer::console;
+    console::ConsoleOptions options;
+    console::RigConfig config;
+    try {
+        options = console::parseConsoleOptions(args);
+        config = options.config_file ? console::loadRigConfigFile(*options.config_file)
+                                     : console::defaultRigConfig();
+    } catch (const needlesteer::cli::UsageError& e) {
+        std::cerr << "needlesteer: " << e.what() << "\n";
+        return 2;
+    } catch (const console::RigConfigError& e) {
+        std::cerr << "needlesteer: " << e.what() << "\n";
+        return 2;
+    }
+    if (options.scenario_file) {
+        const auto load = console::loadScenario(QString::fromStdString(*options.scenario_file));
+        if (!load.ok) {
+            std::cerr << "needlesteer: " << load.error.toStdString() << "\n";
+            return 2;
+        }
+    }
+
     QApplication app(argc, argv);
     QApplication::setApplicationName(QStringLiteral("needlesteer"));
     QApplication::setOrganizationName(QStringLiteral("needlesteer"));
-    needlesteer::console::MainWindow window;
+    needlesteer::widgets::applyConsoleStyle(app);
+    const QString config_path =
+        options.config_file ? QString::fromStdString(*options.config_file) : QString();
+    console::MainWindow window(console::composeConsole(config, config_path));
+    if (options.scenario_file) {
+        window.openScenarioFile(QString::fromStdString(*options.scenario_file));
+    }
     window.show();
     return QApplication::exec();
 }

@@ -30,5 +30,10 @@ if(NEEDLESTEER_BUILD_BENCH)
     find_package(benchmark REQUIRED)                                      # libbenchmark-dev
     # Benchmark-only peers: the comparisons are skipped, never faked, when they are absent.
     find_package(ompl QUIET)                                              # libompl-dev
+    if(ompl_FOUND)
+        # Debian's omplConfig.cmake also lists Boost's development symlinks and -lode, which
+        # libompl-dev does not install; libompl.so already links its own Boost and ODE.
+        list(FILTER OMPL_LIBRARIES INCLUDE REGEX "libompl[^/]*$")
+    endif()
     find_package(orocos_kdl QUIET)                                        # liborocos-kdl-dev
 endif()

@@ -1,7 +1,8 @@
 # tests/ mirrors the source tree: every folder tests/<area>/<component>/ with *_test.cpp
 # files becomes one GoogleTest executable test_<area>_<component>, each test case its own
-# ctest entry. Labels: `unit` (core and hw: also run under the asan preset), `gui` (Qt,
-# offscreen), `packaging`.
+# ctest entry. Labels: `unit` (core and hw: also run under the asan preset), `app` (the
+# simulation and commands, headless), `cli` (the real executable), `gui` (Qt, offscreen),
+# `packaging`.
 set(CMAKE_AUTOMOC ON)
 
 add_library(needlesteer_test_support INTERFACE)
@@ -45,15 +46,44 @@ foreach(component common view plots calibration review)
 endforeach()
 needlesteer_test_folder(app gui needlesteer_app needlesteer_qt_test_main
     $<TARGET_OBJECTS:needlesteer_resources>)
+# The headless closed-loop simulation (app/sim) and the commands (app/cli): no display.
+# Label `app`: they link the whole application, so the asan run (label `unit`, core and hw)
+# does not rebuild the console under the sanitizers.
+needlesteer_test_folder(app/sim app needlesteer_app GTest::gtest_main)
+needlesteer_test_folder(app/cli app needlesteer_app GTest::gtest_main)
+
+# The controller process (app/controller), run as a child process on 127.0.0.1.
+if(TARGET needlesteer-controller)
+    needlesteer_test_folder(app_controller unit needlesteer_hw GTest::gtest_main)
+    add_dependencies(test_app_controller needlesteer-controller)
+    target_compile_definitions(test_app_controller PRIVATE
+        NEEDLESTEER_CONTROLLER_EXE="$<TARGET_FILE:needlesteer-controller>")
+endif()
 
 # The command-line surface, through the real executable.
 add_test(NAME cli/version COMMAND needlesteer --version)
-set_tests_properties(cli/version PROPERTIES LABELS unit
+set_tests_properties(cli/version PROPERTIES LABELS cli
     PASS_REGULAR_EXPRESSION "^needlesteer [0-9]+\\.[0-9]+\\.[0-9]+")
 add_test(NAME cli/help COMMAND needlesteer --help)
-set_tests_properties(cli/help PROPERTIES LABELS unit PASS_REGULAR_EXPRESSION "Usage: needlesteer")
+set_tests_properties(cli/help PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "Usage: needlesteer")
 add_test(NAME cli/unknown_command COMMAND needlesteer frobnicate)
-set_tests_properties(cli/unknown_command PROPERTIES LABELS unit WILL_FAIL TRUE)
+set_tests_properties(cli/unknown_command PROPERTIES LABELS cli WILL_FAIL TRUE)
+
+# `needlesteer plan` (issue 3): a bad scenario file exits 2, prints nothing on stdout and one
+# line on stderr naming the key path; a valid one prints one JSON object per run and a summary;
+# a start inside an obstacle fails (exit 1) with its reason.
+add_test(NAME cli/plan_bad_scenario_exits_2 COMMAND sh -c
+    "\"$0\" plan \"$1\" >plan_bad.out 2>plan_bad.err; s=$?; test $s -eq 2 && test ! -s plan_bad.out && test $(wc -l <plan_bad.err) -eq 1 && grep -q 'obstacles\\[2\\].circle.radius: expected a number >= 0, got -3' plan_bad.err"
+    $<TARGET_FILE:needlesteer> ${CMAKE_CURRENT_SOURCE_DIR}/resources/scenarios/bad-negative-radius.json)
+add_test(NAME cli/plan_json_runs COMMAND needlesteer plan
+    ${PROJECT_SOURCE_DIR}/resources/scenarios/obstacle-detour.json --json --runs 3 --seed 5)
+set_tests_properties(cli/plan_json_runs PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION
+    "\"seed\":7,\"success\":true.*\n{\"summary\":true,\"runs\":3,\"success_rate\":1\\.0,")
+add_test(NAME cli/plan_entry_in_obstacle_exits_1 COMMAND sh -c
+    "\"$0\" plan \"$1\" --json >plan_entry.out; s=$?; test $s -eq 1 && grep -q '\"reason\":\"entry_in_obstacle\"' plan_entry.out"
+    $<TARGET_FILE:needlesteer> ${CMAKE_CURRENT_SOURCE_DIR}/resources/scenarios/entry-in-obstacle.json)
+set_tests_properties(cli/plan_bad_scenario_exits_2 cli/plan_entry_in_obstacle_exits_1
+    PROPERTIES LABELS cli)
 
 # Builds the .deb and checks its control file and file list (tests/packaging/check_deb.sh).
 add_test(NAME packaging/deb
@@ -62,4 +92,4 @@ set_tests_properties(packaging/deb PROPERTIES LABELS packaging TIMEOUT 900 RUN_S
 
 # `cmake --build --preset asan` builds only what the asan test run needs.
 get_property(unit_tests GLOBAL PROPERTY NEEDLESTEER_TESTS_unit)
-add_custom_target(unit_tests DEPENDS ${unit_tests} needlesteer)
+add_custom_target(unit_tests DEPENDS ${unit_tests})

@@ -64,7 +64,9 @@ void Arguments::parse(const std::vector<std::string>& args) {
     }
 }
 
-bool Arguments::has(const std::string& name) const { return values_.count(name) != 0; }
+bool Arguments::has(const std::string& name) const {
+    return values_.count(name) != 0;
+}
 
 std::optional<std::string> Arguments::value(const std::string& name) const {
     const auto it = values_.find(name);

@@ -8,8 +8,33 @@ namespace needlesteer::cli {
 
 // Add a command: declare its function here and add one row to the table below.
 
+int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runSessions(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runReview(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runKinematics(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runPlan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runIdentifyCurvature(const std::vector<std::string>& args, std::ostream& out,
+                         std::ostream& err);
+
 const std::vector<Command>& commands() {
-    static const std::vector<Command> table = {};
+    static const std::vector<Command> table = {
+        {"plan", "plan a path of circular arcs with the Arc-based RRT (JSON, SVG)", runPlan},
+        {"simulate", "run simulated closed-loop insertions (none, operator or tracking feedback)",
+         runSimulate},
+        {"sessions", "list the recorded sessions of a folder with their summary", runSessions},
+        {"export", "export a recorded session as CSV files or an MCAP file", runExport},
+        {"review", "replay a recorded session: video, overlays, plots, events", runReview},
+        {"kinematics", "Viper s650 forward kinematics and Jacobians at one joint configuration",
+         runKinematics},
+        {"calibrate", "calibrate the camera to the phantom plane from chessboard images",
+         runCalibrate},
+        {"track", "track the needle tip in a recorded video or image directory", runTrack},
+        {"identify-curvature", "identify kappa_max from pure-insertion tip trajectories (CSV)",
+         runIdentifyCurvature},
+    };
     return table;
 }
 
@@ -22,7 +47,9 @@ const Command* findCommand(const std::string& name) {
     return nullptr;
 }
 
-std::string versionLine() { return std::string(kProjectName) + " " + kVersion; }
+std::string versionLine() {
+    return std::string(kProjectName) + " " + kVersion;
+}
 
 std::string usage() {
     std::string text =

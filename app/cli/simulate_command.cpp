@@ -1,0 +1,197 @@
+// `needlesteer simulate SCENARIO.json --feedback none|operator|tracking [--runs N] [--seed S]
+//  [--record DIR] [--json] [--realtime]`: the seed's experiment in simulation (issue 10).
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <iomanip>
+#include <mutex>
+#include <ostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/cli/arguments.h"
+#include "app/sim/closed_loop_simulation.h"
+#include "core/scenario/scenario_error.h"
+#include "core/scenario/scenario_loader.h"
+
+namespace needlesteer::cli {
+
+int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+namespace {
+
+Arguments simulateArguments() {
+    Arguments a;
+    a.option("feedback", true, "none | operator | tracking (required)")
+        .option("runs", true, "number of runs, seeds S..S+N-1 (default 1)")
+        .option("seed", true,
+                "first seed of the simulation's random draws (default: the "
+                "scenario's simulation.seed)")
+        .option("record", true, "record each run as a session in DIR")
+        .option("json", false, "one JSON object per run, then a summary line with --runs")
+        .option("realtime", false, "pace the simulation to the wall clock")
+        .option("jobs", true, "parallel runs (default: all cores)")
+        .option("help", false, "show this help");
+    return a;
+}
+
+double quantile(std::vector<double> v, double q) {
+    if (v.empty()) {
+        return 0.0;
+    }
+    std::sort(v.begin(), v.end());
+    const double pos = q * static_cast<double>(v.size() - 1);
+    const auto lo = static_cast<std::size_t>(std::floor(pos));
+    const auto hi = std::min(lo + 1, v.size() - 1);
+    return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+nlohmann::json toJson(const sim::SimulationResult& r) {
+    return {{"feedback", sim::toString(r.feedback)},
+            {"seed", r.seed},
+            {"final_error_mm", r.final_error_mm},
+            {"reached", r.reached},
+            {"updates", r.updates},
+            {"replans", r.replans},
+            {"insertion_depth_mm", r.insertion_depth_mm},
+            {"min_clearance_mm", r.min_clearance_mm},
+            {"collided", r.collided},
+            {"sim_time_s", r.sim_time_s},
+            {"wall_time_s", r.wall_time_s},
+            {"end_reason", r.end_reason}};
+}
+
+}  // namespace
+
+int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    Arguments a = simulateArguments();
+    sim::SimulationOptions options;
+    Scenario scenario;
+    long runs = 1;
+    long jobs = 1;
+    try {
+        a.parse(args);
+        if (a.has("help")) {
+            out << "Usage: needlesteer simulate SCENARIO.json --feedback MODE [options]\n"
+                << a.help();
+            return 0;
+        }
+        if (a.positional().size() != 1) {
+            throw UsageError("simulate: expected one scenario file, got " +
+                             std::to_string(a.positional().size()));
+        }
+        const auto feedback = a.value("feedback");
+        if (!feedback || !sim::parseFeedbackMode(*feedback, &options.feedback)) {
+            throw UsageError("simulate: --feedback expects none, operator or tracking" +
+                             (feedback ? ", got '" + *feedback + "'" : std::string()));
+        }
+        runs = a.integer("runs", 1);
+        if (runs < 1 || runs > 100000) {
+            throw UsageError("simulate: --runs expects a whole number from 1 to 100000");
+        }
+        jobs = a.integer("jobs", std::max(1U, std::thread::hardware_concurrency()));
+        if (jobs < 1) {
+            throw UsageError("simulate: --jobs expects a whole number >= 1");
+        }
+        if (a.has("record")) {
+            throw UsageError(
+                "simulate: --record is not available yet: session recording is "
+                "not wired into the simulator");
+        }
+        scenario = loadScenarioFile(a.positional().front());
+        const long seed = a.integer(
+            "seed", scenario.simulation ? static_cast<long>(scenario.simulation->seed) : 1);
+        if (seed < 0) {
+            throw UsageError("simulate: --seed expects a whole number >= 0");
+        }
+        options.seed = static_cast<std::uint64_t>(seed);
+        options.realtime = a.has("realtime");
+    } catch (const UsageError& e) {
+        err << e.what() << "\n";
+        return 2;
+    } catch (const ScenarioError& e) {
+        err << e.what() << "\n";
+        return 2;
+    }
+
+    const bool json = a.has("json");
+    const bool progress = runs > 1 && isatty(STDERR_FILENO) == 1;
+    std::vector<sim::SimulationResult> results(static_cast<std::size_t>(runs));
+    std::vector<std::string> failures(static_cast<std::size_t>(runs));
+    std::atomic<long> next{0};
+    std::atomic<long> done{0};
+    std::mutex progress_mutex;
+    // Runs are independent and deterministic (seeded draws, planning bounded by iterations,
+    // never by the clock), so running them in parallel gives the sequential results.
+    auto worker = [&] {
+        for (long i = next++; i < runs; i = next++) {
+            sim::SimulationOptions o = options;
+            o.seed = options.seed + static_cast<std::uint64_t>(i);
+            try {
+                results[static_cast<std::size_t>(i)] = sim::simulateInsertion(scenario, o);
+            } catch (const std::exception& e) {
+                failures[static_cast<std::size_t>(i)] = e.what();
+            }
+            const long d = ++done;
+            if (progress) {
+                std::lock_guard<std::mutex> lock(progress_mutex);
+                err << "\rrun " << d << " of " << runs << std::flush;
+            }
+        }
+    };
+    const long threads = options.realtime ? 1 : std::min(jobs, runs);
+    std::vector<std::thread> pool;
+    for (long j = 1; j < threads; ++j) {
+        pool.emplace_back(worker);
+    }
+    worker();
+    for (auto& t : pool) {
+        t.join();
+    }
+    if (progress) {
+        err << "\n";
+    }
+
+    std::vector<double> errors;
+    long reached = 0;
+    long collided = 0;
+    for (std::size_t i = 0; i < results.size(); ++i) {
+        if (!failures[i].empty()) {
+            err << "simulate: run " << i << " (seed " << options.seed + i
+                << ") could not run: " << failures[i] << "\n";
+            return 1;
+        }
+        const auto& r = results[i];
+        errors.push_back(r.final_error_mm);
+        reached += r.reached ? 1 : 0;
+        collided += r.collided ? 1 : 0;
+        if (json) {
+            out << toJson(r).dump() << "\n";
+        } else {
+            out << "run " << i << " seed " << r.seed << ": final error " << std::fixed
+                << std::setprecision(2) << r.final_error_mm << " mm, "
+                << (r.reached ? "reached" : "not reached") << ", " << r.updates << " updates, "
+                << r.replans << " replans, depth " << r.insertion_depth_mm << " mm, end "
+                << r.end_reason << (r.collided ? ", COLLIDED" : "") << ", " << r.sim_time_s
+                << " s simulated in " << r.wall_time_s << " s\n";
+        }
+    }
+    if (runs > 1) {
+        const double n = static_cast<double>(runs);
+        nlohmann::json summary = {{"summary", true},
+                                  {"runs", runs},
+                                  {"median_final_error_mm", quantile(errors, 0.5)},
+                                  {"p95_final_error_mm", quantile(errors, 0.95)},
+                                  {"reach_rate", static_cast<double>(reached) / n},
+                                  {"collision_rate", static_cast<double>(collided) / n}};
+        out << (json ? summary.dump() : "summary: " + summary.dump()) << "\n";
+    }
+    return 0;
+}
+
+}  // namespace needlesteer::cli

@@ -1,0 +1,28 @@
+#include "app/console/console_options.h"
+
+#include "app/cli/arguments.h"
+
+namespace needlesteer::console {
+
+ConsoleOptions parseConsoleOptions(const std::vector<std::string>& args) {
+    cli::Arguments parser;
+    parser.option("config", true, "rig configuration file (needlesteer.rig/1)");
+    parser.parse(args);
+    ConsoleOptions options;
+    options.config_file = parser.value("config");
+    if (options.config_file && options.config_file->empty()) {
+        throw cli::UsageError("--config: expected a file name");
+    }
+    const auto& positional = parser.positional();
+    if (positional.size() > 1) {
+        throw cli::UsageError("expected at most one scenario file, got " +
+                              std::to_string(positional.size()) + " (" + positional[0] + ", " +
+                              positional[1] + ", ...)");
+    }
+    if (!positional.empty()) {
+        options.scenario_file = positional[0];
+    }
+    return options;
+}
+
+}  // namespace needlesteer::console

@@ -1,0 +1,245 @@
+// MainWindow's actions, menus and toolbars, and the run controls' enabled states.
+#include <QAction>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenu>
+#include <QMenuBar>
+#include <QToolBar>
+#include <QToolButton>
+
+#include "app/console/main_window.h"
+#include "widgets/common/console_style.h"
+#include "widgets/view/tool_icons.h"
+
+namespace needlesteer::console {
+
+using widgets::PlaneTool;
+
+QAction* MainWindow::makeAction(const QString& name, const QString& text, const QKeySequence& key,
+                                const QString& tip) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    if (!key.isEmpty()) {
+        a->setShortcut(key);
+        a->setToolTip(QStringLiteral("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
+    } else {
+        a->setToolTip(tip);
+    }
+    a->setStatusTip(tip);
+    addAction(a);  // shortcuts work wherever the focus is in the window
+    return a;
+}
+
+QAction* MainWindow::action(const QString& name) const {
+    return findChild<QAction*>(name, Qt::FindDirectChildrenOnly);
+}
+
+void MainWindow::buildActions() {
+    // Run controls. Stop is on Esc and Space, works in any state and from any window of the
+    // console; Start needs a modifier so no stray key starts motion.
+    auto* plan = makeAction(QStringLiteral("plan"), tr("Plan"), QKeySequence(tr("Ctrl+P")),
+                            tr("Plan a path from the entry to the target (Arc-based RRT)"));
+    auto* start = makeAction(QStringLiteral("start"), tr("Start"), QKeySequence(tr("Ctrl+Return")),
+                             tr("Start the insertion along the plan"));
+    auto* pause = makeAction(QStringLiteral("pause"), tr("Pause"), QKeySequence(tr("P")),
+                             tr("Hold the needle where it is; Resume continues"));
+    auto* resume = makeAction(QStringLiteral("resume"), tr("Resume"), QKeySequence(tr("Ctrl+R")),
+                              tr("Continue the insertion"));
+    auto* stop = makeAction(QStringLiteral("stop"), tr("STOP"), QKeySequence(Qt::Key_Escape),
+                            tr("Stop all motion now: no insertion, no spin"));
+    stop->setShortcuts({QKeySequence(Qt::Key_Escape), QKeySequence(Qt::Key_Space)});
+    stop->setShortcutContext(Qt::ApplicationShortcut);
+    stop->setToolTip(tr("Stop all motion now: no insertion, no spin (Esc or Space)"));
+    auto* reset = makeAction(QStringLiteral("reset"), tr("Reset"), QKeySequence(tr("Ctrl+Shift+R")),
+                             tr("End this insertion and start over with the same scenario"));
+    connect(plan, &QAction::triggered, procedure_, &ProcedureController::plan);
+    connect(start, &QAction::triggered, procedure_, &ProcedureController::start);
+    connect(pause, &QAction::triggered, procedure_, &ProcedureController::pause);
+    connect(resume, &QAction::triggered, procedure_, &ProcedureController::resume);
+    connect(stop, &QAction::triggered, this, [this] {
+        procedure_->stop();  // motion first, then the view
+        view_->cancelGesture();
+    });
+    connect(reset, &QAction::triggered, procedure_, &ProcedureController::reset);
+
+    // Files.
+    auto* open = makeAction(QStringLiteral("open"), tr("&Open scenario…"), QKeySequence::Open,
+                            tr("Open a scenario file (needlesteer.scenario/1)"));
+    auto* save = makeAction(QStringLiteral("save"), tr("&Save scenario"), QKeySequence::Save,
+                            tr("Save the scenario"));
+    auto* save_as = makeAction(QStringLiteral("saveAs"), tr("Save scenario &as…"),
+                               QKeySequence::SaveAs, tr("Save the scenario to a new file"));
+    auto* example = makeAction(QStringLiteral("openExample"), tr("Open the paper's example"),
+                               QKeySequence(), tr("Open the paper-single-arc example scenario"));
+    auto* quit = makeAction(QStringLiteral("quit"), tr("&Quit"), QKeySequence::Quit, tr("Quit the console"));
+    connect(open, &QAction::triggered, this, &MainWindow::openDialog);
+    connect(save, &QAction::triggered, this, [this] { saveDialog(false); });
+    connect(save_as, &QAction::triggered, this, [this] { saveDialog(true); });
+    connect(example, &QAction::triggered, this, [this] {
+        if (maybeDiscardChanges()) {
+            loadDefaultScenario();
+        }
+    });
+    connect(quit, &QAction::triggered, this, &QWidget::close);
+
+    // Editing.
+    QAction* undo = document_.undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setObjectName(QStringLiteral("undo"));
+    undo->setShortcut(QKeySequence::Undo);
+    addAction(undo);
+    QAction* redo = document_.undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setObjectName(QStringLiteral("redo"));
+    redo->setShortcuts({QKeySequence(tr("Ctrl+Shift+Z")), QKeySequence(tr("Ctrl+Y"))});
+    addAction(redo);
+
+    // View.
+    auto* fit = makeAction(QStringLiteral("fit"), tr("&Fit to workspace"), QKeySequence(tr("F")),
+                           tr("Show the whole workspace"));
+    connect(fit, &QAction::triggered, view_, &widgets::PlaneView::fitToScene);
+    auto* snap = makeAction(QStringLiteral("snap"), tr("Snap to 1 mm grid"), QKeySequence(tr("N")),
+                            tr("Snap clicks to a 1 mm grid and angles to 5 degrees (off by default)"));
+    snap->setCheckable(true);
+    connect(snap, &QAction::toggled, view_, &widgets::PlaneView::setSnapping);
+    auto* tree = makeAction(QStringLiteral("showTree"), tr("Show RRT tree"), QKeySequence(tr("Shift+T")),
+                            tr("Draw the Arc-RRT tree of the last plan"));
+    tree->setCheckable(true);
+    connect(tree, &QAction::toggled, view_, &widgets::PlaneView::setShowTree);
+
+    auto* settings = makeAction(QStringLiteral("settings"), tr("Rig &configuration…"), QKeySequence(),
+                                tr("Camera, robot, tool, gains, duty cycling, loop and limits"));
+    connect(settings, &QAction::triggered, this, &MainWindow::showSettings);
+    auto* about = makeAction(QStringLiteral("about"), tr("&About needlesteer"), QKeySequence(), tr("Version"));
+    connect(about, &QAction::triggered, this, &MainWindow::showAbout);
+    buildToolActions();
+}
+
+void MainWindow::buildToolActions() {
+    tool_group_ = new QActionGroup(this);
+    tool_group_->setExclusive(true);
+    const struct {
+        PlaneTool tool;
+        const char* name;
+        const char* key;
+    } tools[] = {
+        {PlaneTool::Select, "toolSelect", "V"},
+        {PlaneTool::Pan, "toolPan", "H"},
+        {PlaneTool::WorkspaceRect, "toolWorkspaceRect", "R"},
+        {PlaneTool::WorkspacePolygon, "toolWorkspacePolygon", "G"},
+        {PlaneTool::CircleObstacle, "toolCircleObstacle", "C"},
+        {PlaneTool::PolygonObstacle, "toolPolygonObstacle", "O"},
+        {PlaneTool::Entry, "toolEntry", "E"},
+        {PlaneTool::Target, "toolTarget", "T"},
+        {PlaneTool::TipCorrection, "toolTip", "K"},
+    };
+    for (const auto& t : tools) {
+        QAction* a = makeAction(QString::fromLatin1(t.name), widgets::toolName(t.tool),
+                                QKeySequence(QString::fromLatin1(t.key)), widgets::toolHint(t.tool));
+        a->setIcon(widgets::toolIcon(t.tool));
+        a->setCheckable(true);
+        a->setData(static_cast<int>(t.tool));
+        tool_group_->addAction(a);
+        const PlaneTool tool = t.tool;
+        connect(a, &QAction::triggered, this, [this, tool] { view_->setTool(tool); });
+    }
+    action(QStringLiteral("toolSelect"))->setChecked(true);
+    connect(view_, &widgets::PlaneView::toolChanged, this, [this](PlaneTool tool) {
+        for (QAction* a : tool_group_->actions()) {
+            if (a->data().toInt() == static_cast<int>(tool)) {
+                a->setChecked(true);
+            }
+        }
+        tool_label_->setText(widgets::toolName(tool));
+    });
+}
+
+void MainWindow::buildMenus() {
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(action(QStringLiteral("open")));
+    recent_menu_ = file->addMenu(tr("Open &recent"));
+    file->addAction(action(QStringLiteral("openExample")));
+    file->addSeparator();
+    file->addAction(action(QStringLiteral("save")));
+    file->addAction(action(QStringLiteral("saveAs")));
+    file->addSeparator();
+    file->addAction(action(QStringLiteral("quit")));
+    rebuildRecentMenu();
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    edit->addAction(action(QStringLiteral("undo")));
+    edit->addAction(action(QStringLiteral("redo")));
+
+    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+    tools->addActions(tool_group_->actions());
+    tools->addSeparator();
+    tools->addAction(action(QStringLiteral("snap")));
+
+    QMenu* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(action(QStringLiteral("fit")));
+    view->addAction(action(QStringLiteral("showTree")));
+    view->addSeparator();
+    QMenu* panels = view->addMenu(tr("Panels"));
+    for (QDockWidget* dock : findChildren<QDockWidget*>()) {
+        panels->addAction(dock->toggleViewAction());
+    }
+
+    QMenu* run = menuBar()->addMenu(tr("&Run"));
+    for (const char* name : {"plan", "start", "pause", "resume", "stop", "reset"}) {
+        run->addAction(action(QString::fromLatin1(name)));
+    }
+    QMenu* settings = menuBar()->addMenu(tr("&Settings"));
+    settings->addAction(action(QStringLiteral("settings")));
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(action(QStringLiteral("about")));
+}
+
+void MainWindow::buildToolBars() {
+    QToolBar* run = addToolBar(tr("Run"));
+    run->setObjectName(QStringLiteral("runToolBar"));
+    run->setMovable(false);
+    run->setToolButtonStyle(Qt::ToolButtonTextOnly);
+    for (const char* name : {"plan", "start", "pause", "resume", "reset"}) {
+        run->addAction(action(QString::fromLatin1(name)));
+        if (auto* b = qobject_cast<QToolButton*>(run->widgetForAction(action(QString::fromLatin1(name))))) {
+            b->setObjectName(QStringLiteral("runButton"));
+        }
+    }
+    run->addSeparator();
+    run->addAction(action(QStringLiteral("stop")));
+    stop_button_ = qobject_cast<QToolButton*>(run->widgetForAction(action(QStringLiteral("stop"))));
+    stop_button_->setObjectName(QString::fromLatin1(widgets::kStopButtonName));
+    stop_button_->setFocusPolicy(Qt::NoFocus);
+
+    QToolBar* tools = addToolBar(tr("Tools"));
+    tools->setObjectName(QStringLiteral("toolsToolBar"));
+    tools->setToolButtonStyle(Qt::ToolButtonIconOnly);
+    tools->setIconSize(QSize(22, 22));
+    tools->addActions(tool_group_->actions());
+    tools->addSeparator();
+    tools->addAction(action(QStringLiteral("undo")));
+    tools->addAction(action(QStringLiteral("redo")));
+    tools->addSeparator();
+    tools->addAction(action(QStringLiteral("snap")));
+    tools->addAction(action(QStringLiteral("showTree")));
+    tools->addAction(action(QStringLiteral("fit")));
+}
+
+void MainWindow::updateRunControls() {
+    const struct {
+        const char* name;
+        RunAction what;
+    } controls[] = {{"plan", RunAction::Plan},     {"start", RunAction::Start},
+                    {"pause", RunAction::Pause},   {"resume", RunAction::Resume},
+                    {"stop", RunAction::Stop},     {"reset", RunAction::Reset}};
+    for (const auto& c : controls) {
+        action(QString::fromLatin1(c.name))->setEnabled(procedure_->can(c.what));
+    }
+    const bool underway = procedure_->insertionUnderway();
+    action(QStringLiteral("toolEntry"))->setEnabled(!underway);
+    action(QStringLiteral("toolTip"))->setEnabled(underway);
+    view_->setEntryLocked(underway);
+    for (const char* name : {"open", "openExample", "settings"}) {
+        action(QString::fromLatin1(name))->setEnabled(!underway);
+    }
+}
+
+}  // namespace needlesteer::console

@@ -1,0 +1,110 @@
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+#include <QObject>
+
+#include "app/console/log_panel.h"
+#include "app/console/notice_banner.h"
+#include "app/console/plan_types.h"
+#include "app/console/planner_worker.h"
+#include "app/console/rig_session.h"
+#include "app/console/run_state.h"
+#include "app/console/telemetry_digest.h"
+#include "widgets/common/scenario_document.h"
+
+namespace needlesteer::console {
+
+// The insertion procedure of the seed (sections IV and VI-A): plan from the entry, insert
+// following the duty-cycle schedule, and replan adaptively after every tip correction or
+// workspace change. It owns the run state, the planner thread and the rig session, and
+// tells the window what to show through signals; it draws nothing itself.
+class ProcedureController : public QObject {
+    Q_OBJECT
+
+public:
+    // Builds the rig for one insertion of `scenario` (the simulated rig reads its
+    // `simulation` truth; a real rig ignores it). Null with `error` when it cannot.
+    using RigFactory =
+        std::function<std::unique_ptr<RigSession>(const Scenario& scenario, std::string& error)>;
+
+    static constexpr int kEarlierPlansKept = 12;
+
+    ProcedureController(widgets::ScenarioDocument* document,
+                        std::unique_ptr<PlanningBackend> planner, RigFactory rig_factory,
+                        QObject* parent = nullptr);
+    ~ProcedureController() override;
+
+    RunPhase phase() const { return state_.phase(); }
+    bool can(RunAction action) const;
+    bool insertionUnderway() const { return state_.insertionUnderway(); }
+    const std::optional<PlanOutcome>& currentPlan() const { return current_plan_; }
+    const std::vector<PlanOutcome>& earlierPlans() const { return earlier_plans_; }
+    const TelemetryDigest& digest() const { return digest_; }
+    int replans() const { return replans_; }
+    int tipUpdates() const { return tip_updates_; }
+    std::optional<Configuration> measuredTip() const { return measured_tip_; }
+    // The best estimate of the tip now: the model tip of the control loop, else the entry.
+    Configuration estimatedTip() const;
+    std::optional<double> distanceToTarget() const;
+    RigSession* rig() const { return rig_.get(); }
+    bool plannerAvailable() const { return planner_ != nullptr; }
+    bool replanPending() const { return planner_ != nullptr && planner_->busy(); }
+
+    // Empty when the scenario can be planned; else why not (the strict loader's words).
+    static QString scenarioProblem(const Scenario& scenario);
+
+public slots:
+    void plan();
+    void start();
+    void pause();
+    void resume();
+    void stop();
+    void reset();
+    void correctTip(const needlesteer::Configuration& tip);
+    void onScenarioChanged(needlesteer::widgets::ScenarioPart part);
+    // Drains the rig's telemetry; the console's frame timer calls it 30 times a second.
+    void tick();
+
+signals:
+    void phaseChanged(needlesteer::console::RunPhase phase, const QString& detail);
+    void planChanged();
+    void telemetryBatch(const std::vector<needlesteer::TelemetrySample>& batch);
+    void tipCorrectionApplied(double t_s, const needlesteer::Configuration& tip);
+    void notice(needlesteer::console::NoticeBanner::Severity severity, const QString& key,
+                const QString& what_happened, const QString& what_to_do);
+    void noticeCleared(const QString& key);
+    void logMessage(needlesteer::console::LogLevel level, const QString& text);
+
+private:
+    void onPlanned(const PlanOutcome& outcome);
+    void acceptAdaptivePlan(const PlanOutcome& outcome);
+    void requestAdaptiveReplan(const Configuration& from, const QString& why);
+    void setPhase(const QString& detail);
+    void raiseFault(const QString& what, const QString& todo);
+    Scenario planningScenario() const;  // the document without the simulation truth
+    double estimatedDepth() const;
+    void log(LogLevel level, const QString& text) { emit logMessage(level, text); }
+
+    widgets::ScenarioDocument* document_;
+    std::unique_ptr<PlannerThread> planner_;
+    RigFactory rig_factory_;
+    std::unique_ptr<RigSession> rig_;
+    RunState state_;
+    std::optional<PlanOutcome> current_plan_;
+    std::vector<PlanOutcome> earlier_plans_;
+    std::uint64_t initial_request_ = 0;
+    TelemetryDigest digest_;
+    std::vector<TelemetrySample> batch_;
+    std::optional<Configuration> measured_tip_;
+    int replans_ = 0;
+    int tip_updates_ = 0;
+    bool fault_latched_ = false;
+};
+
+}  // namespace needlesteer::console
+
+Q_DECLARE_METATYPE(needlesteer::console::RunPhase)

@@ -1,0 +1,44 @@
+#pragma once
+
+#include <optional>
+
+#include <QWidget>
+
+#include "app/console/run_state.h"
+#include "app/console/telemetry_digest.h"
+#include "core/control/telemetry.h"
+
+class QLabel;
+class QGridLayout;
+
+namespace needlesteer::console {
+
+// The procedure at a glance (side panel): run phase in words, the duty-cycle state of
+// Fig. 5, insertion depth, DC reference, omega, nu, distance to target, replans and tip
+// updates so far, and the control loop's rate and jitter.
+class ProcedurePanel : public QWidget {
+    Q_OBJECT
+
+public:
+    explicit ProcedurePanel(QWidget* parent = nullptr);
+
+    void setPhase(RunPhase phase, const QString& detail);
+    void setTelemetry(const TelemetrySample& sample, double max_depth_mm);
+    void setDistanceToTarget(std::optional<double> distance_mm);
+    void setCounts(int replans, int tip_updates);
+    void setLoopStatistics(const TelemetryLoopStats& stats, double nominal_rate_hz);
+    void setPlanSummary(const QString& summary);
+    void setDiagnostics(double render_ms, double gui_latency_p99_ms);
+    void clearTelemetry();
+
+    // The text shown for a value (tests read what the operator reads).
+    QString valueText(const QString& name) const;
+
+private:
+    QLabel* addRow(QGridLayout* grid, const QString& name, const QString& caption);
+
+    QLabel* phase_ = nullptr;
+    QLabel* detail_ = nullptr;
+};
+
+}  // namespace needlesteer::console

@@ -1,0 +1,325 @@
+#include "app/sim/closed_loop_simulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <stdexcept>
+#include <thread>
+
+#include "app/sim/simulated_operator.h"
+#include "app/sim/simulated_vision.h"
+#include "core/common/angles.h"
+#include "core/control/steering_cycle.h"
+#include "core/geometry/clearance.h"
+#include "core/planning/adaptive_replanner.h"
+#include "core/planning/planning_problem.h"
+#include "core/planning/reference_selector.h"
+#include "core/planning/termination_condition.h"
+#include "hw/robot/robot.h"
+#include "hw/robot/simulated_rig.h"
+#include "hw/robot/steering_loop.h"
+
+namespace needlesteer::sim {
+
+const char* toString(FeedbackMode mode) {
+    switch (mode) {
+        case FeedbackMode::None: return "none";
+        case FeedbackMode::Operator: return "operator";
+        case FeedbackMode::Tracking: return "tracking";
+    }
+    return "?";
+}
+
+bool parseFeedbackMode(const std::string& text, FeedbackMode* mode) {
+    for (FeedbackMode m : {FeedbackMode::None, FeedbackMode::Operator, FeedbackMode::Tracking}) {
+        if (text == toString(m)) {
+            *mode = m;
+            return true;
+        }
+    }
+    return false;
+}
+
+namespace {
+
+// The scenario as the simulator runs it: a simulation block always present (the format's
+// defaults when the file has none), seeded by the run's seed.
+Scenario simulatedScenario(const Scenario& scenario, std::uint64_t seed) {
+    Scenario s = scenario;
+    if (!s.simulation) {
+        SimulationTruth truth;
+        truth.kappa_max_true_per_mm = s.needle.kappa_max_per_mm;
+        s.simulation = truth;
+    }
+    s.simulation->seed = seed;
+    return s;
+}
+
+double obstacleClearance(const Eigen::Vector2d& p, const std::vector<Obstacle>& obstacles) {
+    double c = std::numeric_limits<double>::infinity();
+    for (const Obstacle& o : obstacles) {
+        c = std::min(c, clearance(p, o));
+    }
+    return c;
+}
+
+std::vector<Eigen::Vector2d> samplePlan(const Plan& plan) {
+    std::vector<Eigen::Vector2d> points;
+    const double length = plan.lengthMm();
+    const int n = std::max(2, static_cast<int>(std::ceil(length)) + 1);
+    for (int i = 0; i < n; ++i) {
+        const double d = plan.start_depth_mm + length * i / (n - 1);
+        points.push_back(plan.at(d).position);
+    }
+    return points;
+}
+
+std::string faultText(std::uint32_t faults) {
+    std::string text;
+    for (std::uint32_t bit = 1; bit != 0; bit <<= 1) {
+        if ((faults & bit) != 0) {
+            text += (text.empty() ? "" : ", ");
+            text += toString(static_cast<Fault>(bit));
+        }
+    }
+    return text;
+}
+
+// The closed loop of one run; see the header. Owns the rig, the steering loop and the
+// planner side, and steps them all in simulated time.
+class ClosedLoop {
+public:
+    ClosedLoop(const Scenario& scenario, const SimulationOptions& options)
+        : scenario_(simulatedScenario(scenario, options.seed)),
+          options_(options),
+          rig_(scenario_),
+          robot_(rig_),
+          cycle_(rig_.arm(), rig_.steeringConfig()),
+          channels_(std::make_unique<SteeringChannels>()),
+          loop_(robot_, cycle_, *channels_),
+          problem_(PlanningProblem::fromScenario(scenario_)),
+          selector_(scenario_.needle.kappa_max_per_mm),
+          operator_(operatorPolicy(), options.seed ^ 0x6f70657261746f72ULL) {
+        if (!robot_.configure() || !robot_.activate()) {
+            throw std::runtime_error("the simulated rig refused to configure or activate");
+        }
+        result_.feedback = options.feedback;
+        result_.seed = options.seed;
+        events_ = scenario_.simulation->events;
+        std::stable_sort(events_.begin(), events_.end(),
+                         [](const ScenarioEvent& a, const ScenarioEvent& b) {
+                             return a.at_depth_mm < b.at_depth_mm;
+                         });
+        if (options.feedback == FeedbackMode::Tracking) {
+            vision_ = std::make_unique<SimulatedVision>(scenario_, options);
+        }
+    }
+
+    SimulationResult run() {
+        const auto wall_start = std::chrono::steady_clock::now();
+        const ReplanResult first = replanner_.plan(problem_, termination());
+        if (first.plan.empty() || !first.reaches_target) {
+            result_.planned = false;
+            result_.end_reason = std::string("no_plan: ") + toString(first.reason);
+            score();
+            return finish(wall_start);
+        }
+        result_.planned = true;
+        adopt(first);
+
+        const double dt = 1.0 / options_.control_rate_hz;
+        const double frame_period = 1.0 / options_.camera_fps;
+        double next_frame_t = frame_period;
+        channels_->commands.tryPush(SteeringCommand::Start);
+        result_.min_clearance_mm = obstacleClearance(rig_.truth().tip.position, problem_.obstacles);
+
+        long k = 0;
+        while (result_.end_reason.empty()) {
+            ++k;
+            t_ = k * dt;
+            loop_.runCycle(t_, dt);
+            channels_->telemetry.drain([](const TelemetrySample&) {});
+            const TelemetrySample& sample = loop_.lastSample();
+            const double depth = sample.insertion_depth_mm;
+
+            applyEventsUpTo(depth, sample);
+            watchTruth(depth);
+            if (t_ + 1e-12 >= next_frame_t) {
+                next_frame_t += frame_period;
+                feedback(depth, sample);
+            }
+            checkEnd(depth);
+            if (options_.realtime) {
+                std::this_thread::sleep_until(
+                    wall_start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                     std::chrono::duration<double>(t_)));
+            }
+        }
+        channels_->commands.tryPush(SteeringCommand::Stop);
+        loop_.runCycle(t_ + dt, dt);
+        result_.insertion_depth_mm = loop_.lastSample().insertion_depth_mm;
+        score();
+        return finish(wall_start);
+    }
+
+private:
+    OperatorPolicy operatorPolicy() const {
+        OperatorPolicy p;
+        p.click_noise_mm = scenario_.simulation->click_noise_mm;
+        p.click_angle_noise_deg = scenario_.simulation->click_angle_noise_deg;
+        return p;
+    }
+
+    // Planning in the simulator stops on iterations only, never on the wall clock, so that
+    // the same seed gives the same numbers on any machine and under any load.
+    TerminationCondition termination() const {
+        return TerminationCondition::iterationsOnly(
+            std::max<long>(1, scenario_.planner.max_iterations));
+    }
+
+    // A plan in force: its schedule goes to the control loop, its shape to the traces.
+    void adopt(const ReplanResult& r) {
+        plan_ = r.plan;
+        channels_->schedule.publish(selector_.schedule(plan_));
+        if (options_.keep_traces) {
+            result_.plans.push_back(samplePlan(plan_));
+        }
+    }
+
+    void replanFrom(const Configuration& tip, double depth) {
+        problem_.start = tip;
+        problem_.start_depth_mm = depth;
+        const ReplanResult r = replanner_.update(problem_, termination());
+        if (r.outcome == ReplanOutcome::adjusted || r.outcome == ReplanOutcome::replanned ||
+            r.outcome == ReplanOutcome::planned) {
+            ++result_.replans;
+            adopt(r);
+        }
+    }
+
+    static Configuration modelTip(const TelemetrySample& s) {
+        Configuration c;
+        c.position = {s.model_tip_x_mm, s.model_tip_y_mm};
+        c.angle_rad = s.model_tip_angle_rad;
+        return c;
+    }
+
+    // The scenario's events: the workspace changes in the world (and so in the camera image)
+    // and the system, seeing it, replans from its current belief of the tip.
+    void applyEventsUpTo(double depth, const TelemetrySample& sample) {
+        bool changed = false;
+        while (next_event_ < events_.size() && events_[next_event_].at_depth_mm <= depth) {
+            problem_.apply(events_[next_event_]);
+            ++next_event_;
+            changed = true;
+        }
+        if (changed) {
+            if (vision_) {
+                vision_->setObstacles(problem_.obstacles);
+            }
+            replanFrom(modelTip(sample), depth);
+        }
+    }
+
+    void feedback(double depth, const TelemetrySample& sample) {
+        const NeedleTruth& truth = rig_.truth();
+        if (!truth.inserted) {
+            return;
+        }
+        std::optional<Configuration> observed;
+        if (options_.feedback == FeedbackMode::Operator) {
+            observed = operator_.consider(truth.tip, plan_.at(depth), depth);
+        } else if (options_.feedback == FeedbackMode::Tracking) {
+            observed = vision_->observe(rig_.needlePolyline(), t_, depth, sample);
+        }
+        if (!observed) {
+            return;
+        }
+        ++result_.updates;
+        TipObservationMessage m;
+        m.x_mm = observed->position.x();
+        m.y_mm = observed->position.y();
+        m.angle_rad = observed->angle_rad;
+        m.depth_mm = depth;
+        channels_->tip.publish(m);
+        replanFrom(*observed, depth);
+    }
+
+    void watchTruth(double depth) {
+        const NeedleTruth& truth = rig_.truth();
+        const double c = obstacleClearance(truth.tip.position, problem_.obstacles);
+        result_.min_clearance_mm = std::min(result_.min_clearance_mm, c);
+        if (c < 0.0) {
+            result_.collided = true;
+        }
+        if (options_.keep_traces && depth >= next_trace_depth_) {
+            next_trace_depth_ += 1.0;
+            SimulationTracePoint p;
+            p.depth_mm = depth;
+            p.true_tip = truth.tip.position;
+            p.error_to_target_mm = (truth.tip.position - problem_.target.position).norm();
+            p.deviation_mm = (truth.tip.position - plan_.at(depth).position).norm();
+            result_.trace.push_back(p);
+        }
+    }
+
+    // The insertion ends on the system's own belief (section VI-B): the depth has reached
+    // the length of the plan in force; or at the needle's max depth, when the tip leaves the
+    // phantom's workspace, on a fault, or at the hard time limit.
+    void checkEnd(double depth) {
+        if (cycle_.faults() != 0) {
+            result_.end_reason = "fault: " + faultText(cycle_.faults());
+        } else if (cycle_.insertionComplete() || depth >= plan_.endDepthMm()) {
+            result_.end_reason = "plan_complete";
+        } else if (depth >= scenario_.needle.max_depth_mm) {
+            result_.end_reason = "max_depth";
+        } else if (borderClearance(rig_.truth().tip.position, problem_.workspace) < 0.0) {
+            result_.end_reason = "left_workspace";
+        } else if (t_ >= options_.max_sim_time_s) {
+            result_.end_reason = "time_limit";
+        }
+    }
+
+    void score() {
+        const Eigen::Vector2d tip = rig_.truth().tip.position;
+        result_.final_error_mm = (tip - problem_.target.position).norm();
+        result_.reached = result_.planned && result_.final_error_mm <= problem_.target.radius_mm;
+        result_.sim_time_s = t_;
+    }
+
+    SimulationResult finish(std::chrono::steady_clock::time_point wall_start) {
+        result_.wall_time_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+        return result_;
+    }
+
+    Scenario scenario_;
+    SimulationOptions options_;
+    SimulatedRig rig_;
+    Robot robot_;
+    SteeringCycle cycle_;
+    std::unique_ptr<SteeringChannels> channels_;  // large: 4 s of telemetry
+    SteeringLoop loop_;
+    PlanningProblem problem_;
+    AdaptiveReplanner replanner_;
+    ReferenceSelector selector_;
+    SimulatedOperator operator_;
+    std::unique_ptr<SimulatedVision> vision_;
+    std::vector<ScenarioEvent> events_;
+    std::size_t next_event_ = 0;
+    Plan plan_;
+    double t_ = 0.0;
+    double next_trace_depth_ = 0.0;
+    SimulationResult result_;
+};
+
+}  // namespace
+
+SimulationResult simulateInsertion(const Scenario& scenario, const SimulationOptions& options) {
+    ClosedLoop loop(scenario, options);
+    return loop.run();
+}
+
+}  // namespace needlesteer::sim

@@ -1,0 +1,66 @@
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "core/scenario/scenario.h"
+
+// `needlesteer simulate`: the seed's experiment (section VI-B) in simulated time. The whole
+// closed loop runs as it would on the rig: the simulated Viper with its servo dynamics and
+// the needle in the scenario's simulated tissue, the steering cycle (duty-cycle FSM and
+// insertion PID) at its control rate, the Arc-RRT and the adaptive replanning on every
+// feedback, the scenario's events, and — for `tracking` — the simulated camera's frames
+// rectified and tracked at the camera rate. The truth is read only to play the part of the
+// world: to draw the camera image, to play the operator who looks at it, and to score.
+namespace needlesteer::sim {
+
+enum class FeedbackMode { None, Operator, Tracking };
+const char* toString(FeedbackMode mode);
+// Parses "none", "operator" or "tracking"; false otherwise.
+bool parseFeedbackMode(const std::string& text, FeedbackMode* mode);
+
+struct SimulationOptions {
+    FeedbackMode feedback = FeedbackMode::None;
+    std::uint64_t seed = 1;  // the simulation's random draws (tissue, clicks, camera noise)
+    double control_rate_hz = 1000.0;
+    double camera_fps = 30.0;
+    bool realtime = false;         // pace the loop to the wall clock
+    double max_sim_time_s = 3600;  // a hard stop, reported, should the insertion never end
+    bool keep_traces = false;      // fill the per-millimetre traces of the result
+};
+
+// One millimetre of insertion, for the plots of docs/results.md.
+struct SimulationTracePoint {
+    double depth_mm = 0.0;
+    Eigen::Vector2d true_tip{0.0, 0.0};
+    double error_to_target_mm = 0.0;  // true tip to the target in force
+    double deviation_mm = 0.0;        // true tip to the plan's tip at this depth
+};
+
+struct SimulationResult {
+    FeedbackMode feedback = FeedbackMode::None;
+    std::uint64_t seed = 0;
+    bool planned = false;          // a first plan was found
+    std::string end_reason;        // plan_complete, max_depth, left_workspace, fault: ..., ...
+    double final_error_mm = 0.0;   // true tip to target at the end
+    bool reached = false;          // within the target radius
+    int updates = 0;               // tip feedbacks given to the replanner
+    int replans = 0;               // replanner results that changed the plan
+    double insertion_depth_mm = 0.0;
+    double min_clearance_mm = 0.0;  // of the true tip path to the obstacles in force
+    bool collided = false;
+    double sim_time_s = 0.0;
+    double wall_time_s = 0.0;
+    std::vector<SimulationTracePoint> trace;         // with keep_traces
+    std::vector<std::vector<Eigen::Vector2d>> plans;  // every plan in force, sampled (traces)
+};
+
+// Runs one insertion. Throws std::runtime_error when the scenario cannot be simulated at all
+// (e.g. the rig cannot reach its entry point); a scenario whose target cannot be reached ends
+// with planned = false or reached = false and an end reason.
+SimulationResult simulateInsertion(const Scenario& scenario, const SimulationOptions& options);
+
+}  // namespace needlesteer::sim

@@ -1,0 +1,298 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "app/cli/commands.h"
+#include "core/common/angles.h"
+#include "core/vision/calibration_file.h"
+#include "hw/camera/phantom_scene.h"
+#include "hw/camera/simulated_camera.h"
+#include "hw/camera/simulated_pure_insertion.h"
+
+// `needlesteer calibrate`, `track` and `identify-curvature` through the command table, as
+// main() runs them, on images of the simulated camera written to disk.
+namespace needlesteer {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+struct CommandRun {
+    int status = -1;
+    std::string out, err;
+};
+
+CommandRun run(const std::string& command, const std::vector<std::string>& args) {
+    const cli::Command* c = cli::findCommand(command);
+    if (c == nullptr) {
+        ADD_FAILURE() << "no command " << command;
+        return {};
+    }
+    std::ostringstream out, err;
+    CommandRun r;
+    r.status = c->run(args, out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+std::vector<json> jsonLines(const std::string& text) {
+    std::vector<json> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        lines.push_back(json::parse(line));
+    }
+    return lines;
+}
+
+fs::path scratch(const std::string& name) {
+    const fs::path dir = fs::path(::testing::TempDir()) / ("needlesteer_vision_cli_" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+Scenario workspace() {
+    Scenario s;
+    s.workspace = Workspace::rect(0.0, 0.0, 100.0, 150.0);
+    return s;
+}
+
+// A chessboard picture from the simulated webcam, and the calibration file made from it.
+struct Calibrated {
+    fs::path dir, board_png, calibration;
+};
+
+Calibrated calibrateOnDisk(const std::string& name) {
+    Calibrated c;
+    c.dir = scratch(name);
+    camera::PhantomScene scene = camera::phantomSceneFor(workspace());
+    scene.show_chessboard = true;
+    camera::SimulatedCamera sim({}, scene);
+    c.board_png = c.dir / "board.png";
+    cv::imwrite(c.board_png.string(), sim.grab().frame.image);
+    c.calibration = c.dir / "calibration.json";
+    const CommandRun r = run("calibrate", {c.board_png.string(), "--board", "9x14", "--square-mm", "10",
+                                           "--origin", "10,10", "--px-per-mm", "4", "--size-mm",
+                                           "110,160", "--camera", "sim", "--out",
+                                           c.calibration.string()});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return c;
+}
+
+TEST(CalibrateCommand, CalibratesFromAChessboardImageAndWritesTheFile) {
+    const Calibrated c = calibrateOnDisk("calibrate");
+    const CommandRun r = run("calibrate", {c.board_png.string(), "--board", "9x14", "--square-mm",
+                                           "10", "--origin", "10,10", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<json> lines = jsonLines(r.out);
+    ASSERT_EQ(lines.size(), 1U);
+    const json& j = lines[0];
+    EXPECT_TRUE(j["accepted"].get<bool>());
+    ASSERT_EQ(j["homography"].size(), 3U);
+    EXPECT_DOUBLE_EQ(j["homography"][2][2].get<double>(), 1.0);
+    EXPECT_LT(j["rms_error_mm"].get<double>(), 0.2);
+    // The webcam of the paper at 380 mm: about 0.27 mm per pixel.
+    EXPECT_NEAR(j["resolution_mm_per_px"].get<double>(), 0.27, 0.01);
+    EXPECT_EQ(j["views_used"].get<int>(), 1);
+    EXPECT_TRUE(r.err.empty());
+
+    const vision::CameraCalibration file = vision::loadCalibration(c.calibration.string());
+    EXPECT_EQ(file.camera_id, "sim");
+    EXPECT_EQ(file.image_size, cv::Size(1280, 720));
+    EXPECT_EQ(file.board_origin_mm, Eigen::Vector2d(10.0, 10.0));
+    EXPECT_DOUBLE_EQ(file.px_per_mm, 4.0);
+    EXPECT_EQ(file.rectified_size_mm, Eigen::Vector2d(110.0, 160.0));
+
+    const CommandRun text = run("calibrate", {c.board_png.string(), "--board", "9x14", "--square-mm", "10"});
+    EXPECT_EQ(text.status, 0);
+    EXPECT_NE(text.out.find("resolution_mm_per_px: "), std::string::npos);
+    EXPECT_NE(text.out.find("rms_error_mm: "), std::string::npos);
+    EXPECT_NE(text.out.find("views_used: 1"), std::string::npos);
+}
+
+TEST(CalibrateCommand, BadInputIsStatusTwoNamingTheFile) {
+    const fs::path dir = scratch("calibrate_bad");
+    const fs::path blank = dir / "blank.png";
+    cv::imwrite(blank.string(), cv::Mat(720, 1280, CV_8UC3, cv::Scalar(128, 128, 128)));
+    const fs::path text = dir / "notes.png";
+    std::ofstream(text) << "not an image";
+
+    CommandRun r = run("calibrate", {blank.string(), "--board", "9x6", "--square-mm", "10"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find(blank.string() + ": board not found"), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1);
+
+    r = run("calibrate", {text.string(), "--board", "9x6", "--square-mm", "10"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(text.string() + ": not a readable image"), std::string::npos);
+
+    r = run("calibrate", {blank.string(), "--square-mm", "10"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--board is required"), std::string::npos);
+    r = run("calibrate", {blank.string(), "--board", "9by6", "--square-mm", "10"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("COLSxROWS"), std::string::npos);
+    r = run("calibrate", {blank.string(), "--board", "2x6", "--square-mm", "10"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("too few corners"), std::string::npos);
+    r = run("calibrate", {"--board", "9x6", "--square-mm", "10"});
+    EXPECT_EQ(r.status, 2);
+}
+
+TEST(TrackCommand, TracksARecordedInsertionFrameByFrame) {
+    const Calibrated c = calibrateOnDisk("track");
+    const fs::path frames = c.dir / "frames";
+    fs::create_directories(frames);
+    camera::SimulatedCamera sim({}, camera::phantomSceneFor(workspace()));
+    camera::PureInsertionTruth truth;
+    Configuration entry;
+    entry.position = {40.0, 5.0};
+    entry.angle_rad = degToRad(90.0);
+    truth.entry = entry;
+    truth.kappa_per_mm = 0.004;
+    truth.depth_mm = 60.0;
+    truth.speed_mm_s = 45.0;
+    camera::SimulatedPureInsertion insertion(sim, camera::phantomSceneFor(workspace()), truth);
+    std::vector<Configuration> tips;
+    for (int k = 0; !insertion.done(); ++k) {
+        const auto step = insertion.next();
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.bmp", k);
+        cv::imwrite((frames / name).string(), step.frame.image);
+        tips.push_back(step.true_tip);
+    }
+    const CommandRun r = run("track", {frames.string(), "--calibration", c.calibration.string(),
+                                       "--entry", "40,5,90", "--kappa", "0.004", "--json"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    const std::vector<json> lines = jsonLines(r.out);
+    ASSERT_EQ(lines.size(), tips.size());
+    int found = 0;
+    for (std::size_t k = 0; k < lines.size(); ++k) {
+        const json& j = lines[k];
+        EXPECT_EQ(j["frame"].get<std::size_t>(), k);
+        EXPECT_NEAR(j["t_s"].get<double>(), k / 30.0, 1e-6);
+        ASSERT_TRUE(j.contains("confidence"));
+        if (!j["found"].get<bool>()) {
+            EXPECT_TRUE(j["tip_mm"].is_null());
+            continue;
+        }
+        ++found;
+        const Eigen::Vector2d tip(j["tip_mm"][0].get<double>(), j["tip_mm"][1].get<double>());
+        EXPECT_LT((tip - tips[k].position).norm(), 0.3) << "frame " << k;
+        EXPECT_NEAR(j["angle_deg"].get<double>(), radToDeg(tips[k].angle_rad), 2.0);
+    }
+    EXPECT_GE(found, static_cast<int>(lines.size()) - 4);  // the first 3 mm are not a needle yet
+
+    const CommandRun text = run("track", {frames.string(), "--calibration", c.calibration.string(),
+                                          "--entry", "40,5,90"});
+    EXPECT_EQ(text.status, 0);
+    EXPECT_NE(text.out.find("frame 0 t=0.000 s: no tip"), std::string::npos);
+    EXPECT_NE(text.out.find(" mm, "), std::string::npos);
+}
+
+TEST(TrackCommand, RefusesBadCalibrationsAndInputsNamingTheFile) {
+    const Calibrated c = calibrateOnDisk("track_bad");
+    const fs::path frames = c.dir / "frames";
+    fs::create_directories(frames);
+    cv::imwrite((frames / "a.png").string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(100, 100, 100)));
+
+    CommandRun r = run("track", {frames.string(), "--calibration", c.calibration.string(), "--entry", "40,5,90"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find(c.calibration.string() + ": the calibration was made for 1280x720"),
+              std::string::npos)
+        << r.err;
+
+    const fs::path truncated = c.dir / "truncated.json";
+    std::ifstream in(c.calibration);
+    std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    std::ofstream(truncated) << text.substr(0, text.size() / 2);
+    r = run("track", {frames.string(), "--calibration", truncated.string(), "--entry", "40,5,90"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(truncated.string() + ": not valid JSON"), std::string::npos) << r.err;
+
+    r = run("track", {(c.dir / "missing").string(), "--calibration", c.calibration.string(),
+                      "--entry", "40,5,90"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("missing: no such file"), std::string::npos) << r.err;
+    r = run("track", {frames.string(), "--calibration", c.calibration.string(), "--entry", "40,5"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("X,Y,DEG"), std::string::npos);
+}
+
+void writeArc(const fs::path& path, double kappa, double noise, unsigned seed, bool header = true) {
+    std::mt19937 rng(seed);
+    std::normal_distribution<double> n(0.0, noise);
+    Configuration entry;
+    entry.position = {40.0, 5.0};
+    entry.angle_rad = degToRad(90.0);
+    std::ofstream out(path);
+    if (header) {
+        out << "x_mm,y_mm\n";
+    }
+    for (const Eigen::Vector2d& p : camera::arcPolyline(entry, kappa, 120.0, 2.0)) {
+        out << p.x() + n(rng) << "," << p.y() + n(rng) << "\n";
+    }
+}
+
+TEST(IdentifyCurvatureCommand, IdentifiesKappaMaxFromTrajectoryFiles) {
+    const fs::path dir = scratch("identify");
+    std::vector<std::string> files;
+    for (int i = 0; i < 3; ++i) {
+        files.push_back((dir / ("insertion" + std::to_string(i) + ".csv")).string());
+        writeArc(files.back(), 0.004, 0.1, 10 + i, i != 1);
+    }
+    std::vector<std::string> args = files;
+    args.push_back("--json");
+    const CommandRun r = run("identify-curvature", args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const json j = json::parse(r.out);
+    EXPECT_NEAR(j["kappa_max_per_mm"].get<double>(), 0.004, 0.0001);
+    EXPECT_GE(j["std"].get<double>(), 0.0);
+    ASSERT_EQ(j["insertions"].size(), 3U);
+    EXPECT_EQ(j["insertions"][1]["file"], files[1]);
+    EXPECT_NEAR(j["insertions"][1]["kappa"].get<double>(), 0.004, 0.0002);
+    EXPECT_NEAR(j["insertions"][1]["rms_residual_mm"].get<double>(), 0.1, 0.04);
+
+    const CommandRun text = run("identify-curvature", files);
+    EXPECT_EQ(text.status, 0);
+    const auto at = text.out.find("kappa_max_per_mm: ");
+    ASSERT_NE(at, std::string::npos) << text.out;
+    EXPECT_NEAR(std::stod(text.out.substr(at + 18)), 0.004, 0.0001) << text.out;
+    EXPECT_NE(text.out.find(files[2] + ": kappa "), std::string::npos);
+}
+
+TEST(IdentifyCurvatureCommand, BadFilesAreStatusTwoNamingTheFile) {
+    const fs::path dir = scratch("identify_bad");
+    const fs::path good = dir / "good.csv";
+    writeArc(good, 0.004, 0.1, 1);
+    const fs::path few = dir / "few.csv";
+    std::ofstream(few) << "x_mm,y_mm\n1,2\n3,4\n5,7\n";
+    const fs::path broken = dir / "broken.csv";
+    std::ofstream(broken) << "x_mm,y_mm\n1,2\n3,4\nfive,7\n";
+
+    CommandRun r = run("identify-curvature", {good.string(), few.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find(few.string() + ": too few points"), std::string::npos) << r.err;
+    r = run("identify-curvature", {broken.string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find(broken.string() + ":4: expected two numbers"), std::string::npos) << r.err;
+    r = run("identify-curvature", {(dir / "absent.csv").string()});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("absent.csv: cannot open"), std::string::npos);
+    r = run("identify-curvature", {});
+    EXPECT_EQ(r.status, 2);
+}
+
+}  // namespace
+}  // namespace needlesteer

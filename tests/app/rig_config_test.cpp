@@ -1,0 +1,126 @@
+#include <fstream>
+#include <sstream>
+
+#include <gtest/gtest.h>
+
+#include "app/console/rig_config.h"
+
+namespace needlesteer::console {
+namespace {
+
+std::string readFile(const std::string& path) {
+    std::ifstream in(path);
+    std::ostringstream text;
+    text << in.rdbuf();
+    return text.str();
+}
+
+// The error's key path for `json`, or "" when it parses.
+std::string errorPath(const std::string& json) {
+    try {
+        parseRigConfig(json, "test.json");
+    } catch (const RigConfigError& e) {
+        return e.keyPath();
+    }
+    return "(accepted)";
+}
+
+std::string errorText(const std::string& json) {
+    try {
+        parseRigConfig(json, "test.json");
+    } catch (const RigConfigError& e) {
+        return e.what();
+    }
+    return "(accepted)";
+}
+
+TEST(RigConfig, TheShippedDefaultIsValidAndEqualsTheBuiltInDefaults) {
+    const RigConfig shipped =
+        parseRigConfig(readFile(NEEDLESTEER_SOURCE_DIR "/resources/config/rig.json"), "rig.json");
+    EXPECT_EQ(writeRigConfig(shipped), writeRigConfig(RigConfig{}));
+    EXPECT_EQ(shipped.camera.source, CameraSource::Simulated);
+    EXPECT_EQ(shipped.robot.backend, RobotBackend::Simulated);
+    EXPECT_EQ(shipped.control_loop.rate_hz, 1000.0);
+    EXPECT_EQ(shipped.duty_cycle.omega_ref_deg_s, 360.0);
+}
+
+TEST(RigConfig, OnlyTheFormatIsRequiredAndEverythingElseDefaults) {
+    const RigConfig c = parseRigConfig(R"({"format": "needlesteer.rig/1"})", "min.json");
+    EXPECT_EQ(writeRigConfig(c), writeRigConfig(RigConfig{}));
+}
+
+TEST(RigConfig, WritingThenReadingGivesTheSameConfiguration) {
+    RigConfig c;
+    c.camera.source = CameraSource::Device;
+    c.camera.device = "/dev/video2";
+    c.camera.fps = 24.5;
+    c.camera.tip_tracking = TipTracking::Automatic;
+    c.robot.backend = RobotBackend::Remote;
+    c.robot.controller_address = "10.0.0.7:18944";
+    c.needle_holder.translation_mm = {1.5, -2.0, 101.25};
+    c.needle_holder.rotation_deg = {0.5, 0.0, -90.0};
+    c.insertion_pid.tilt = {15.0, 56.25, 0.0};
+    c.insertion_pid.lateral.kd = 0.5;
+    c.duty_cycle.omega_ref_deg_s = 540.0;
+    c.duty_cycle.delta_s_mm = 0.5;
+    c.control_loop.rate_hz = 500.0;
+    c.limits.max_depth_mm = 180.0;
+    const std::string text = writeRigConfig(c);
+    const RigConfig back = parseRigConfig(text, "round-trip");
+    EXPECT_EQ(writeRigConfig(back), text);
+    EXPECT_EQ(back.camera.device, "/dev/video2");
+    EXPECT_EQ(back.needle_holder.translation_mm[2], 101.25);
+    EXPECT_EQ(back.insertion_pid.tilt.ki, 56.25);
+    EXPECT_EQ(back.insertion_pid.lateral.kd, 0.5);
+    EXPECT_EQ(text.find("\"format\""), text.find('"'));  // the format comes first
+}
+
+TEST(RigConfig, EveryErrorNamesItsKeyPath) {
+    const std::string f = R"("format": "needlesteer.rig/1")";
+    EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"fsp": 30}})"), "camera.fsp");
+    EXPECT_EQ(errorPath("{" + f + R"(, "camra": {}})"), "camra");
+    EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"fps": "30"}})"), "camera.fps");
+    EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"fps": 0}})"), "camera.fps");
+    EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"width": 1280.5}})"), "camera.width");
+    EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"source": "webcam"}})"), "camera.source");
+    EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"source": "video_file"}})"), "camera.video_file");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"controller_address": "localhost"}})"),
+              "robot.controller_address");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"controller_address": "h:70000"}})"),
+              "robot.controller_address");
+    EXPECT_EQ(errorPath("{" + f + R"(, "needle_holder": {"translation_mm": [0, 0]}})"),
+              "needle_holder.translation_mm");
+    EXPECT_EQ(errorPath("{" + f + R"(, "insertion_pid": {"lateral": {"kp": -1}}})"),
+              "insertion_pid.lateral.kp");
+    EXPECT_EQ(errorPath("{" + f + R"(, "insertion_pid": {"nu": {}}})"), "insertion_pid.nu");
+    EXPECT_EQ(errorPath("{" + f + R"(, "duty_cycle": {"delta_s_mm": 0}})"), "duty_cycle.delta_s_mm");
+    EXPECT_EQ(errorPath("{" + f + R"(, "control_loop": {"rate_hz": 10}})"), "control_loop.rate_hz");
+    EXPECT_EQ(errorPath("{" + f + R"(, "limits": []})"), "limits");
+    EXPECT_EQ(errorPath("{" + f + R"(, "duty_cycle": {"omega_ref_deg_s": 720}})"),
+              "duty_cycle.omega_ref_deg_s");  // above limits.max_spin_deg_s = 600
+    EXPECT_EQ(errorPath(R"({"format": "needlesteer.rig/2"})"), "format");
+    EXPECT_EQ(errorPath(R"({})"), "format");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {}, "robot": {}})"), "robot");
+}
+
+TEST(RigConfig, MessagesSayWhatWasExpectedAndWhatCameInstead) {
+    const std::string text =
+        errorText(R"({"format": "needlesteer.rig/1", "control_loop": {"rate_hz": 10}})");
+    EXPECT_NE(text.find("test.json: control_loop.rate_hz: expected a number in [50, 10000], got 10"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(errorText("{not json").find("not valid JSON"), std::string::npos);
+    EXPECT_NE(errorText("[1, 2]").find("expected an object"), std::string::npos);
+}
+
+TEST(RigConfig, AMissingFileIsAnErrorNamingIt) {
+    try {
+        loadRigConfigFile("/nonexistent/rig.json");
+        FAIL() << "accepted a missing file";
+    } catch (const RigConfigError& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/rig.json"), std::string::npos);
+    }
+}
+
+}  // namespace
+}  // namespace needlesteer::console
