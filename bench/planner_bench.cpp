@@ -195,7 +195,7 @@ Trial omplTrial(const PlanningProblem& p, int seed, int* crashes) {
 void benchReplanning(const Scenario& scenario) {
     PlanningProblem problem = PlanningProblem::fromScenario(scenario);
     std::vector<double> times;
-    int counts[4] = {0, 0, 0, 0};
+    int counts[5] = {0, 0, 0, 0};
     int invalid = 0;
     for (int k = 0; k < kTrials; ++k) {
         AdaptiveReplanner replanner;
@@ -232,10 +232,11 @@ void benchReplanning(const Scenario& scenario) {
     }
     std::printf(
         "  replan %-17s median %8.4f ms  p90 %8.4f ms  adjusted %3d  replanned %3d  "
-        "kept %3d  invalid %d\n",
+        "closest %3d  kept %3d  invalid %d\n",
         scenario.name.c_str(), percentile(times, 0.5), percentile(times, 0.9),
         counts[static_cast<int>(ReplanOutcome::adjusted)],
         counts[static_cast<int>(ReplanOutcome::replanned)],
+        counts[static_cast<int>(ReplanOutcome::closest_approach)],
         counts[static_cast<int>(ReplanOutcome::kept_previous)], invalid);
 }
 

@@ -36,6 +36,9 @@ Arguments simulateArguments() {
         .option("json", false, "one JSON object per run, then a summary line with --runs")
         .option("realtime", false, "pace the simulation to the wall clock")
         .option("jobs", true, "parallel runs (default: all cores)")
+        .option("all-frames", false,
+                "tracking: render and track every camera frame, even those in which the "
+                "needle has not advanced 0.1 mm")
         .option("help", false, "show this help");
     return a;
 }
@@ -58,6 +61,8 @@ nlohmann::json toJson(const sim::SimulationResult& r) {
             {"reached", r.reached},
             {"updates", r.updates},
             {"replans", r.replans},
+            {"frames", r.frames},
+            {"curvature_ratio", r.curvature_ratio},
             {"insertion_depth_mm", r.insertion_depth_mm},
             {"min_clearance_mm", r.min_clearance_mm},
             {"collided", r.collided},
@@ -111,6 +116,9 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         }
         options.seed = static_cast<std::uint64_t>(seed);
         options.realtime = a.has("realtime");
+        if (a.has("all-frames")) {
+            options.min_frame_depth_step_mm = 0.0;
+        }
     } catch (const UsageError& e) {
         err << e.what() << "\n";
         return 2;

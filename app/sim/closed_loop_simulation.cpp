@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 
@@ -13,9 +14,13 @@
 #include "core/common/angles.h"
 #include "core/control/steering_cycle.h"
 #include "core/geometry/clearance.h"
+#include "core/needle/click_heading_fusion.h"
+#include "core/needle/curvature_ratio_estimator.h"
+#include "core/needle/unicycle_model.h"
 #include "core/planning/adaptive_replanner.h"
 #include "core/planning/planning_problem.h"
 #include "core/planning/reference_selector.h"
+#include "core/planning/replan_trigger.h"
 #include "core/planning/termination_condition.h"
 #include "hw/robot/robot.h"
 #include "hw/robot/simulated_rig.h"
@@ -101,10 +106,12 @@ public:
           loop_(robot_, cycle_, *channels_),
           problem_(PlanningProblem::fromScenario(scenario_)),
           selector_(scenario_.needle.kappa_max_per_mm),
-          operator_(operatorPolicy(), options.seed ^ 0x6f70657261746f72ULL) {
+          operator_(operatorPolicy(), options.seed ^ 0x6f70657261746f72ULL),
+          click_fusion_(scenario_.entry.position, clickFusionSettings()) {
         if (!robot_.configure() || !robot_.activate()) {
             throw std::runtime_error("the simulated rig refused to configure or activate");
         }
+        kappa_identified_ = scenario_.needle.kappa_max_per_mm;
         result_.feedback = options.feedback;
         result_.seed = options.seed;
         events_ = scenario_.simulation->events;
@@ -144,11 +151,22 @@ public:
             const TelemetrySample& sample = loop_.lastSample();
             const double depth = sample.insertion_depth_mm;
 
+            // (2) with the identified kappa_max: what the duty cycle in force asks of the
+            // needle, for the curvature-ratio fit (core/needle/curvature_ratio_estimator.h).
+            curvature_fit_.addCommanded(
+                depth - last_depth_,
+                effectiveCurvature(kappa_identified_, sample.dc_reference, sample.direction));
+            click_fusion_.addCommanded(
+                depth - last_depth_,
+                effectiveCurvature(kappa_identified_, sample.dc_reference, sample.direction));
+            last_depth_ = depth;
             applyEventsUpTo(depth, sample);
             watchTruth(depth);
             if (t_ + 1e-12 >= next_frame_t) {
                 next_frame_t += frame_period;
-                feedback(depth, sample);
+                if (frameShowsNews(depth)) {
+                    feedback(depth, sample);
+                }
             }
             checkEnd(depth);
             if (options_.realtime) {
@@ -172,6 +190,14 @@ private:
         return p;
     }
 
+    ClickHeadingFusionSettings clickFusionSettings() const {
+        ClickHeadingFusionSettings f;
+        f.click_position_sigma_mm = std::max(0.05, scenario_.simulation->click_noise_mm);
+        f.click_heading_sigma_rad =
+            degToRad(std::max(0.1, scenario_.simulation->click_angle_noise_deg));
+        return f;
+    }
+
     // Planning in the simulator stops on iterations only, never on the wall clock, so that
     // the same seed gives the same numbers on any machine and under any load.
     TerminationCondition termination() const {
@@ -188,15 +214,17 @@ private:
         }
     }
 
-    void replanFrom(const Configuration& tip, double depth) {
+    // True when the plan in force after the update reaches the target.
+    bool replanFrom(const Configuration& tip, double depth) {
         problem_.start = tip;
         problem_.start_depth_mm = depth;
         const ReplanResult r = replanner_.update(problem_, termination());
         if (r.outcome == ReplanOutcome::adjusted || r.outcome == ReplanOutcome::replanned ||
-            r.outcome == ReplanOutcome::planned) {
+            r.outcome == ReplanOutcome::planned || r.outcome == ReplanOutcome::closest_approach) {
             ++result_.replans;
             adopt(r);
         }
+        return r.reaches_target;
     }
 
     static Configuration modelTip(const TelemetrySample& s) {
@@ -223,6 +251,20 @@ private:
         }
     }
 
+    // See SimulationOptions::min_frame_depth_step_mm. Operator feedback looks at every frame.
+    bool frameShowsNews(double depth) {
+        if (options_.feedback != FeedbackMode::Tracking || options_.min_frame_depth_step_mm <= 0.0) {
+            return true;
+        }
+        if (last_frame_t_ && depth - last_frame_depth_ < options_.min_frame_depth_step_mm &&
+            t_ - *last_frame_t_ < options_.max_frame_gap_s) {
+            return false;
+        }
+        last_frame_t_ = t_;
+        last_frame_depth_ = depth;
+        return true;
+    }
+
     void feedback(double depth, const TelemetrySample& sample) {
         const NeedleTruth& truth = rig_.truth();
         if (!truth.inserted) {
@@ -231,7 +273,11 @@ private:
         std::optional<Configuration> observed;
         if (options_.feedback == FeedbackMode::Operator) {
             observed = operator_.consider(truth.tip, plan_.at(depth), depth);
+            if (observed) {
+                observed = click_fusion_.fuse(*observed);  // core/needle/click_heading_fusion.h
+            }
         } else if (options_.feedback == FeedbackMode::Tracking) {
+            ++result_.frames;
             observed = vision_->observe(rig_.needlePolyline(), t_, depth, sample);
         }
         if (!observed) {
@@ -244,7 +290,31 @@ private:
         m.angle_rad = observed->angle_rad;
         m.depth_mm = depth;
         channels_->tip.publish(m);
-        replanFrom(*observed, depth);
+        // Every operator click replans, as in the seed; a tracked tip at every frame replans
+        // only when it has left the plan (core/planning/replan_trigger.h).
+        if (options_.feedback == FeedbackMode::Operator) {
+            replanFrom(*observed, depth);
+        } else if (learnCurvature(observed->angle_rad)) {
+            trigger_.replanned(depth, replanFrom(*observed, depth));
+        } else if (trigger_.shouldReplan(*observed, depth, plan_)) {
+            trigger_.replanned(depth, replanFrom(*observed, depth));
+        }
+    }
+
+    // Tracking: fit how much the needle curves against the identified kappa_max and, when
+    // the fit has moved by more than 2%, plan with the measured natural curvature from now
+    // on (planner bound and DC mapping (2) alike). True when kappa_max changed.
+    bool learnCurvature(double heading_rad) {
+        curvature_fit_.addObservation(heading_rad);
+        const std::optional<double> r = curvature_fit_.ratio();
+        if (!r || std::abs(*r - curvature_ratio_) <= 0.02) {
+            return false;
+        }
+        curvature_ratio_ = *r;
+        result_.curvature_ratio = *r;
+        problem_.kappa_max_per_mm = kappa_identified_ * *r;
+        selector_ = ReferenceSelector(problem_.kappa_max_per_mm);
+        return true;
     }
 
     void watchTruth(double depth) {
@@ -306,12 +376,20 @@ private:
     AdaptiveReplanner replanner_;
     ReferenceSelector selector_;
     SimulatedOperator operator_;
+    ReplanTrigger trigger_;
+    CurvatureRatioEstimator curvature_fit_;
+    ClickHeadingFusion click_fusion_;
+    double kappa_identified_ = 0.0;
+    double curvature_ratio_ = 1.0;
+    double last_depth_ = 0.0;
     std::unique_ptr<SimulatedVision> vision_;
     std::vector<ScenarioEvent> events_;
     std::size_t next_event_ = 0;
     Plan plan_;
     double t_ = 0.0;
     double next_trace_depth_ = 0.0;
+    std::optional<double> last_frame_t_;
+    double last_frame_depth_ = 0.0;
     SimulationResult result_;
 };
 

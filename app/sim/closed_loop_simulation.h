@@ -28,8 +28,19 @@ struct SimulationOptions {
     double control_rate_hz = 1000.0;
     double camera_fps = 30.0;
     bool realtime = false;         // pace the loop to the wall clock
-    double max_sim_time_s = 3600;  // a hard stop, reported, should the insertion never end
+    // A hard stop, reported, should the insertion never end. Generous: at small duty cycles
+    // (3) makes the insertion slow (nu = delta_s DC / T_rot), an hour for a 120 mm arc near
+    // kappa_max.
+    double max_sim_time_s = 4 * 3600;
     bool keep_traces = false;      // fill the per-millimetre traces of the result
+    // Tracking: the camera delivers a frame every 1/camera_fps, but a frame in which the
+    // needle has advanced less than this much depth since the last processed one (and less
+    // than `max_frame_gap_s` has passed) shows the tracker the same needle; the simulator
+    // then neither renders nor tracks it. At the slow insertion velocities of small duty
+    // cycles (nu = delta_s DC / T_rot, eq. 3) this cuts the rendering ten- to a hundredfold.
+    // 0 processes every frame (`--all-frames`).
+    double min_frame_depth_step_mm = 0.1;
+    double max_frame_gap_s = 2.0;
 };
 
 // One millimetre of insertion, for the plots of docs/results.md.
@@ -49,6 +60,10 @@ struct SimulationResult {
     bool reached = false;          // within the target radius
     int updates = 0;               // tip feedbacks given to the replanner
     int replans = 0;               // replanner results that changed the plan
+    long frames = 0;               // camera frames rendered and tracked (tracking)
+    // Tracking: the last fitted ratio of achieved to identified curvature the plans used
+    // (1 when none was fitted); see core/needle/curvature_ratio_estimator.h.
+    double curvature_ratio = 1.0;
     double insertion_depth_mm = 0.0;
     double min_clearance_mm = 0.0;  // of the true tip path to the obstacles in force
     bool collided = false;

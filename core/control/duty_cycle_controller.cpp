@@ -79,7 +79,10 @@ bool DutyCycleController::beginCycle(double depth_mm) {
         complete_ = segment != nullptr;
         return false;
     }
-    const double dc = std::clamp(segment->duty_cycle, 0.0, 1.0);
+    double dc = std::clamp(segment->duty_cycle, 0.0, 1.0);
+    if (dc < config_.min_spinning_dc) {
+        dc = 0.0;  // see DutyCycleConfig::min_spinning_dc
+    }
     const int direction = segment->direction < 0 ? -1 : 1;
     const bool spins = dc > kPureInsertionDc;
     const double full_turn = kTwoPi * std::max(1, config_.turns_per_cycle);

@@ -41,6 +41,12 @@ struct DutyCycleConfig {
     double joint6_margin_rad = 0.08726646259971647;    // 5 deg kept from the joint 6 limits
     double turn_tolerance_rad = 0.017453292519943295;  // 1 deg: "turn complete"
     double turn_timeout_s = 0.5;  // wait after the commanded turn before SpinIncomplete
+    // A DC below this runs as a pure insertion (DC = 0). By (1) and (3) a spinning cycle
+    // lasts T = T_rot / DC, so a DC of 0.001 would insert at a thousandth of delta_s per T_rot
+    // and the needle would all but stop; run as DC = 0 instead, the cycle curves at kappa_max
+    // rather than kappa_max (1 - DC): at most this fraction of kappa_max too much, which the
+    // feedback corrects, and the slowest insertion is min_spinning_dc delta_s / T_rot.
+    double min_spinning_dc = 0.05;
 };
 
 struct DutyCycleOutput {

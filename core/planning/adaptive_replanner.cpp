@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "core/planning/path_adjuster.h"
 #include "core/planning/validity_checker.h"
@@ -33,6 +36,23 @@ double effectiveMargin(const PlanningProblem& problem) {
 
 }  // namespace
 
+namespace {
+std::string formatMm(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.1f", v);
+    return text;
+}
+
+bool withinCurvatureBound(const std::vector<Arc>& arcs, double kappa_max_per_mm) {
+    for (const Arc& a : arcs) {
+        if (std::abs(a.kappa) > kappa_max_per_mm * (1.0 + 1e-9)) {
+            return false;
+        }
+    }
+    return true;
+}
+}  // namespace
+
 const char* toString(ReplanOutcome outcome) {
     switch (outcome) {
         case ReplanOutcome::planned:
@@ -41,6 +61,8 @@ const char* toString(ReplanOutcome outcome) {
             return "adjusted";
         case ReplanOutcome::replanned:
             return "replanned";
+        case ReplanOutcome::closest_approach:
+            return "closest_approach";
         case ReplanOutcome::kept_previous:
             return "kept_previous";
     }
@@ -128,7 +150,10 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
     if (!adjusted) {
         adjusted = steerThenRefit(*current_, problem, validator);
     }
-    if (adjusted) {
+    // The adjusters keep arcs of the plan in force as they are; when kappa_max itself has
+    // changed (a fitted natural curvature, core/needle/curvature_ratio_estimator.h) those may
+    // now be beyond it: such an adjustment is no adjustment.
+    if (adjusted && withinCurvatureBound(*adjusted, problem.kappa_max_per_mm)) {
         r.outcome = ReplanOutcome::adjusted;
         r.reaches_target = true;
         r.plan.id = next_id_++;
@@ -145,8 +170,59 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
 
     // A collision in the re-fitted arcs, or a curvature beyond kappa_max: plan anew.
     r = fromRrt(problem, termination, margin, ReplanOutcome::replanned);
+    if (r.outcome == ReplanOutcome::kept_previous) {
+        if (auto arc = closestApproach(problem, validator)) {
+            const double miss = (arc->end().position - problem.target.position).norm();
+            r.outcome = ReplanOutcome::closest_approach;
+            r.reaches_target = false;
+            r.reason = PlanFailure::none;
+            r.message = "the target is out of the needle's reach from the tip; steering to the "
+                        "closest approach, " +
+                        formatMm(miss) + " mm from the target centre";
+            r.plan = Plan{};
+            r.plan.id = next_id_++;
+            r.plan.start = problem.start;
+            r.plan.start_depth_mm = problem.start_depth_mm;
+            r.plan.arcs = {*arc};
+            const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
+            r.min_clearance_mm = pathClearance(plain, r.plan.arcs);
+            current_ = r.plan;
+            reaches_target_ = false;
+        }
+    }
     r.time_ms = elapsedMs(started);
     return r;
+}
+
+std::optional<Arc> AdaptiveReplanner::closestApproach(const PlanningProblem& problem,
+                                                      const ArcMotionValidator& validator) {
+    const Eigen::Vector2d heading(std::cos(problem.start.angle_rad),
+                                  std::sin(problem.start.angle_rad));
+    const Eigen::Vector2d to_target = problem.target.position - problem.start.position;
+    const double side = heading.x() * to_target.y() - heading.y() * to_target.x();
+    Arc arc;
+    arc.start = problem.start;
+    arc.kappa = side >= 0.0 ? problem.kappa_max_per_mm : -problem.kappa_max_per_mm;
+    const double budget = problem.depthBudgetMm();
+    // The closest point along the arc, sampled every 0.1 mm; the clearance is then checked
+    // exactly by the motion validator.
+    double best_s = 0.0;
+    double best = to_target.norm();
+    for (double s = 0.1; s <= budget; s += 0.1) {
+        const double d = (arc.pointAt(s).position - problem.target.position).norm();
+        if (d < best) {
+            best = d;
+            best_s = s;
+        }
+    }
+    if (best_s <= 0.0) {
+        return std::nullopt;
+    }
+    arc.length = best_s;
+    if (!validator.checkMotion(arc)) {
+        return std::nullopt;
+    }
+    return arc;
 }
 
 }  // namespace needlesteer

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/planning/arc_rrt_planner.h"
+#include "core/planning/validity_checker.h"
 #include "core/planning/plan.h"
 #include "core/planning/planning_problem.h"
 #include "core/planning/termination_condition.h"
@@ -17,7 +18,12 @@
 // target, or merge back onto the plan with a biarc, or steer first and re-fit after; it
 // accepts an adjustment only if it is collision-free and respects kappa_max. Otherwise it replans
 // from the tip with the Arc-based RRT. It never returns an invalid path: when neither finds one,
-// the last valid plan stays in force, marked as no longer reaching the target.
+// the last valid plan stays in force, marked as no longer reaching the target -- unless the
+// target is merely out of the needle's reach from the tip (a tip that has fallen behind its
+// plan). The previous plan, made for a tip the needle no longer has, is then worse than the
+// best the needle can still do: the valid arc of curvature +-kappa_max turning towards the
+// target that comes closest to it (closest_approach, reaches_target = false, the miss in the
+// message).
 //
 // Stateful (it holds the plan in force): use one instance from one thread, e.g. the
 // console's planner worker.
@@ -27,6 +33,7 @@ enum class ReplanOutcome {
     planned,        // first plan (no plan was in force)
     adjusted,       // remaining arcs re-fitted to the new tip / target / workspace
     replanned,      // a new Arc-RRT plan from the tip
+    closest_approach,  // the target is out of reach: one arc as close to it as the needle gets
     kept_previous,  // nothing valid found: the previous plan stays, reaches_target = false
 };
 const char* toString(ReplanOutcome outcome);
@@ -62,6 +69,8 @@ class AdaptiveReplanner {
     void reset();
 
   private:
+    static std::optional<Arc> closestApproach(const PlanningProblem& problem,
+                                              const ArcMotionValidator& validator);
     ReplanResult fromRrt(const PlanningProblem& problem, const TerminationCondition& termination,
                          double margin_mm, ReplanOutcome outcome);
 

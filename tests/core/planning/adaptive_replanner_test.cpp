@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/common/angles.h"
 #include "core/planning/path_validator.h"
 #include "core/planning/validity_checker.h"
 #include "planning_test_support.h"
@@ -158,6 +159,32 @@ TEST(AdaptiveReplanner, KeepsTheLastValidPlanWhenNothingIsFound) {
     const ReplanResult again = replanner.update(now, kBudget);
     EXPECT_TRUE(again.reaches_target);
     EXPECT_GT(again.plan.id, first.plan.id);
+}
+
+// A tip that has fallen behind its plan so far that no arc within kappa_max reaches the
+// target: the replanner steers as close as the needle can get, says so, and the arc is valid.
+TEST(AdaptiveReplanner, AnOutOfReachTargetGetsTheClosestApproach) {
+    AdaptiveReplanner replanner;
+    const PlanningProblem p = exampleProblem("paper-single-arc");
+    const ReplanResult first = replanner.plan(p, kBudget);
+    ASSERT_TRUE(first.reaches_target);
+    // 60 mm deep, heading 10 deg away from the side the target is on.
+    const Configuration tip = displaced(first.plan.at(60.0), 3.0, degToRad(8.0));
+    const PlanningProblem now = fromTip(p, tip, 60.0);
+    const ReplanResult r = replanner.update(now, TerminationCondition::iterationsOnly(3000));
+    ASSERT_EQ(r.outcome, ReplanOutcome::closest_approach) << r.message;
+    EXPECT_FALSE(r.reaches_target);
+    EXPECT_FALSE(replanner.reachesTarget());
+    ASSERT_EQ(r.plan.arcs.size(), 1U);
+    EXPECT_NEAR(std::abs(r.plan.arcs[0].kappa), p.kappa_max_per_mm, 1e-12);
+    EXPECT_EQ(r.plan.start, tip);
+    const double miss = (r.plan.end().position - p.target.position).norm();
+    EXPECT_GT(miss, p.target.radius_mm);
+    // It is the closest point of that arc: 1 mm on either side is farther.
+    Arc arc = r.plan.arcs[0];
+    EXPECT_LT(miss, (arc.pointAt(arc.length - 1.0).position - p.target.position).norm());
+    EXPECT_LT(miss, (arc.pointAt(arc.length + 1.0).position - p.target.position).norm());
+    EXPECT_NE(r.message.find("closest approach"), std::string::npos);
 }
 
 TEST(AdaptiveReplanner, TipInsideAnObstacleKeepsThePlanWithTheReason) {

@@ -1,0 +1,42 @@
+#include "core/needle/curvature_ratio_estimator.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/common/angles.h"
+
+namespace needlesteer {
+
+void CurvatureRatioEstimator::addObservation(double heading_rad) {
+    if (n_ == 0) {
+        first_heading_rad_ = heading_rad;
+        min_c_ = max_c_ = commanded_turn_rad_;
+    }
+    const double c = commanded_turn_rad_;
+    const double t = wrapAngle(heading_rad - first_heading_rad_);
+    min_c_ = std::min(min_c_, c);
+    max_c_ = std::max(max_c_, c);
+    ++n_;
+    sum_c_ += c;
+    sum_t_ += t;
+    sum_cc_ += c * c;
+    sum_ct_ += c * t;
+}
+
+std::optional<double> CurvatureRatioEstimator::ratio() const {
+    if (n_ < settings_.min_samples || max_c_ - min_c_ < settings_.min_commanded_turn_rad) {
+        return std::nullopt;
+    }
+    const double n = static_cast<double>(n_);
+    const double denominator = n * sum_cc_ - sum_c_ * sum_c_;
+    if (!(denominator > 0.0)) {
+        return std::nullopt;
+    }
+    const double r = (n * sum_ct_ - sum_c_ * sum_t_) / denominator;
+    if (!std::isfinite(r) || r < settings_.min_ratio || r > settings_.max_ratio) {
+        return std::nullopt;
+    }
+    return r;
+}
+
+}  // namespace needlesteer

@@ -1,0 +1,93 @@
+#include "app/sim/closed_loop_simulation.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "core/scenario/scenario_loader.h"
+
+// The headless closed loop of `needlesteer simulate` (issue 10): repeatable, complete in
+// every feedback mode, and honest about collisions, moved targets and unreachable ones.
+namespace needlesteer::sim {
+namespace {
+
+Scenario example(const std::string& name) {
+    return loadScenarioFile(std::string(NEEDLESTEER_SOURCE_DIR) + "/resources/scenarios/" + name +
+                            ".json");
+}
+
+SimulationResult run(const Scenario& s, FeedbackMode mode, std::uint64_t seed) {
+    SimulationOptions o;
+    o.feedback = mode;
+    o.seed = seed;
+    return simulateInsertion(s, o);
+}
+
+TEST(ClosedLoopSimulation, TheSameSeedGivesTheSameNumbers) {
+    const Scenario s = example("paper-single-arc");
+    const SimulationResult a = run(s, FeedbackMode::Operator, 3);
+    const SimulationResult b = run(s, FeedbackMode::Operator, 3);
+    EXPECT_EQ(a.final_error_mm, b.final_error_mm);
+    EXPECT_EQ(a.updates, b.updates);
+    EXPECT_EQ(a.sim_time_s, b.sim_time_s);
+    const SimulationResult c = run(s, FeedbackMode::Operator, 4);
+    EXPECT_NE(a.final_error_mm, c.final_error_mm);
+}
+
+// The seed's table in miniature on its own scenario: open loop misses by millimetres (the
+// simulated tissue curves 12% less than identified, the entry is 2 degrees off), operator
+// clicks bring it within a few millimetres, tracking within half a millimetre.
+TEST(ClosedLoopSimulation, FeedbackOrdersTheErrorsAsInTheSeed) {
+    const Scenario s = example("paper-single-arc");
+    const SimulationResult none = run(s, FeedbackMode::None, 1);
+    const SimulationResult clicks = run(s, FeedbackMode::Operator, 1);
+    const SimulationResult tracked = run(s, FeedbackMode::Tracking, 1);
+    EXPECT_EQ(none.end_reason, "plan_complete");
+    EXPECT_GT(none.final_error_mm, 4.0);
+    EXPECT_EQ(none.updates, 0);
+    EXPECT_LT(clicks.final_error_mm, none.final_error_mm - 1.0);
+    EXPECT_GE(clicks.updates, 1);
+    EXPECT_LE(clicks.updates, 5);
+    EXPECT_LT(tracked.final_error_mm, 0.5);
+    EXPECT_TRUE(tracked.reached);
+    EXPECT_GT(tracked.frames, 100);
+    // The fitted curvature ratio finds the 12% weaker tissue (0.0035 / 0.004 = 0.875).
+    EXPECT_NEAR(tracked.curvature_ratio, 0.875, 0.05);
+}
+
+TEST(ClosedLoopSimulation, EveryModeCompletesOnEveryExample) {
+    for (const char* name : {"obstacle-detour", "narrow-gap", "moving-target"}) {
+        const Scenario s = example(name);
+        for (FeedbackMode mode : {FeedbackMode::None, FeedbackMode::Operator}) {
+            const SimulationResult r = run(s, mode, 1);
+            EXPECT_TRUE(r.planned) << name << " " << toString(mode);
+            EXPECT_FALSE(r.end_reason.empty()) << name;
+            EXPECT_NE(r.end_reason, "time_limit") << name << " " << toString(mode);
+        }
+    }
+}
+
+// moving-target: at 50 mm the target moves 6 mm and a lesion appears; the loop replans
+// from its belief of the tip, follows the moved target and never enters the new obstacle.
+TEST(ClosedLoopSimulation, AMovedTargetIsFollowedAndANewObstacleAvoided) {
+    const Scenario s = example("moving-target");
+    const SimulationResult r = run(s, FeedbackMode::Tracking, 1);
+    EXPECT_TRUE(r.planned);
+    EXPECT_FALSE(r.collided);
+    EXPECT_GT(r.min_clearance_mm, 0.0);
+    EXPECT_GE(r.replans, 1);
+    // final_error_mm is measured to the moved target.
+    EXPECT_LT(r.final_error_mm, 1.0);
+}
+
+TEST(ClosedLoopSimulation, AnUnreachableTargetEndsWithAReasonNotAHang) {
+    Scenario s = example("paper-single-arc");
+    s.target.position = {95.0, 20.0};  // far to the side, just below the entry
+    const SimulationResult r = run(s, FeedbackMode::None, 1);
+    EXPECT_FALSE(r.reached);
+    EXPECT_FALSE(r.planned);
+    EXPECT_NE(r.end_reason.find("no_plan"), std::string::npos) << r.end_reason;
+}
+
+}  // namespace
+}  // namespace needlesteer::sim
