@@ -8,6 +8,7 @@
 #include "app/console/console_options.h"
 #include "app/console/console_parts.h"
 #include "app/console/main_window.h"
+#include "app/console/screenshot_run.h"
 #include "app/console/scenario_files.h"
 #include "widgets/common/console_style.h"
 
@@ -70,5 +71,11 @@ int main(int argc, char** argv) {
         window.openScenarioFile(QString::fromStdString(*options.scenario_file));
     }
     window.show();
+    if (options.screenshot_file) {
+        console::ScreenshotRun run(window, QString::fromStdString(*options.screenshot_file),
+                                   options.screenshot_depth_mm);
+        QApplication::exec();
+        return run.exitCode();
+    }
     return QApplication::exec();
 }

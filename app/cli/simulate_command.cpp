@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <atomic>
 #include <cmath>
 #include <iomanip>
@@ -16,6 +17,8 @@
 
 #include "app/cli/arguments.h"
 #include "app/sim/closed_loop_simulation.h"
+#include "app/sim/result_plot.h"
+#include "app/sim/simulation_recording.h"
 #include "core/scenario/scenario_error.h"
 #include "core/scenario/scenario_loader.h"
 
@@ -36,6 +39,8 @@ Arguments simulateArguments() {
         .option("json", false, "one JSON object per run, then a summary line with --runs")
         .option("realtime", false, "pace the simulation to the wall clock")
         .option("jobs", true, "parallel runs (default: all cores)")
+        .option("plot", true,
+                "write a PNG of the runs: paths on the plane and error against depth")
         .option("all-frames", false,
                 "tracking: render and track every camera frame, even those in which the "
                 "needle has not advanced 0.1 mm")
@@ -76,6 +81,8 @@ nlohmann::json toJson(const sim::SimulationResult& r) {
 int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     Arguments a = simulateArguments();
     sim::SimulationOptions options;
+    std::string plot_path;
+    std::filesystem::path record_dir;
     Scenario scenario;
     long runs = 1;
     long jobs = 1;
@@ -103,10 +110,14 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         if (jobs < 1) {
             throw UsageError("simulate: --jobs expects a whole number >= 1");
         }
-        if (a.has("record")) {
-            throw UsageError(
-                "simulate: --record is not available yet: session recording is "
-                "not wired into the simulator");
+        if (const auto dir = a.value("record")) {
+            record_dir = *dir;
+            std::error_code ec;
+            std::filesystem::create_directories(record_dir, ec);
+            if (ec || !std::filesystem::is_directory(record_dir)) {
+                throw UsageError("simulate: --record: cannot create the directory " + *dir +
+                                 " (" + ec.message() + "); expected a writable directory");
+            }
         }
         scenario = loadScenarioFile(a.positional().front());
         const long seed = a.integer(
@@ -116,6 +127,10 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         }
         options.seed = static_cast<std::uint64_t>(seed);
         options.realtime = a.has("realtime");
+        if (a.has("plot")) {
+            plot_path = *a.value("plot");
+            options.keep_traces = true;
+        }
         if (a.has("all-frames")) {
             options.min_frame_depth_step_mm = 0.0;
         }
@@ -140,6 +155,12 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         for (long i = next++; i < runs; i = next++) {
             sim::SimulationOptions o = options;
             o.seed = options.seed + static_cast<std::uint64_t>(i);
+            if (!record_dir.empty()) {
+                o.record_file =
+                    sim::simulationSessionFile(record_dir, scenario.name,
+                                               sim::toString(o.feedback), o.seed)
+                        .string();
+            }
             try {
                 results[static_cast<std::size_t>(i)] = sim::simulateInsertion(scenario, o);
             } catch (const std::exception& e) {
@@ -187,6 +208,13 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
                 << r.replans << " replans, depth " << r.insertion_depth_mm << " mm, end "
                 << r.end_reason << (r.collided ? ", COLLIDED" : "") << ", " << r.sim_time_s
                 << " s simulated in " << r.wall_time_s << " s\n";
+        }
+    }
+    if (!plot_path.empty()) {
+        std::string plot_error;
+        if (!sim::plotRuns(scenario, options.feedback, results, plot_path, &plot_error)) {
+            err << "simulate: " << plot_error << "\n";
+            return 1;
         }
     }
     if (runs > 1) {

@@ -6,12 +6,24 @@ namespace needlesteer::console {
 
 ConsoleOptions parseConsoleOptions(const std::vector<std::string>& args) {
     cli::Arguments parser;
-    parser.option("config", true, "rig configuration file (needlesteer.rig/1)");
+    parser.option("config", true, "rig configuration file (needlesteer.rig/1)")
+        .option("screenshot", true, "perform a simulated insertion, save a PNG, quit")
+        .option("screenshot-depth", true, "insertion depth of the picture, mm (default 40)");
     parser.parse(args);
     ConsoleOptions options;
     options.config_file = parser.value("config");
     if (options.config_file && options.config_file->empty()) {
         throw cli::UsageError("--config: expected a file name");
+    }
+    if (const auto file = parser.value("screenshot")) {
+        if (file->empty()) {
+            throw cli::UsageError("--screenshot: expected a .png file name");
+        }
+        options.screenshot_file = *file;
+    }
+    options.screenshot_depth_mm = parser.number("screenshot-depth", options.screenshot_depth_mm);
+    if (!(options.screenshot_depth_mm > 0.0)) {
+        throw cli::UsageError("--screenshot-depth: expected a depth in mm > 0");
     }
     const auto& positional = parser.positional();
     if (positional.size() > 1) {

@@ -10,6 +10,9 @@ namespace needlesteer::console {
 struct ConsoleOptions {
     std::optional<std::string> config_file;    // default: resources/config/rig.json (built in)
     std::optional<std::string> scenario_file;  // default: the paper-single-arc example
+    // --screenshot FILE [--screenshot-depth MM]: insert, save a picture, quit (screenshot_run.h)
+    std::optional<std::string> screenshot_file;
+    double screenshot_depth_mm = 40.0;
 };
 
 // Throws cli::UsageError (message names the option and what was expected).

@@ -11,6 +11,8 @@
 
 #include "app/sim/simulated_operator.h"
 #include "app/sim/simulated_vision.h"
+#include "app/sim/simulation_recording.h"
+#include "core/session/event_payloads.h"
 #include "core/common/angles.h"
 #include "core/control/steering_cycle.h"
 #include "core/geometry/clearance.h"
@@ -122,6 +124,11 @@ public:
         if (options.feedback == FeedbackMode::Tracking) {
             vision_ = std::make_unique<SimulatedVision>(scenario_, options);
         }
+        if (!options.record_file.empty()) {
+            recording_ = std::make_unique<SimulationRecording>(
+                options.record_file, scenario_, toString(options.feedback), options.seed,
+                options.control_rate_hz, vision_ ? vision_->pixelsPerMm() : 0.0);
+        }
     }
 
     SimulationResult run() {
@@ -131,10 +138,16 @@ public:
             result_.planned = false;
             result_.end_reason = std::string("no_plan: ") + toString(first.reason);
             score();
+            record(logEvent(0.0, "error", "no plan: " + first.message));
+            if (recording_) {
+                recording_->finish(result_.end_reason, result_.final_error_mm);
+            }
             return finish(wall_start);
         }
         result_.planned = true;
-        adopt(first);
+        adopt(first, "initial");
+        record(runEvent(0.0, EventKind::Start, "simulate --feedback " +
+                                                   std::string(toString(options_.feedback))));
 
         const double dt = 1.0 / options_.control_rate_hz;
         const double frame_period = 1.0 / options_.camera_fps;
@@ -147,7 +160,11 @@ public:
             ++k;
             t_ = k * dt;
             loop_.runCycle(t_, dt);
-            channels_->telemetry.drain([](const TelemetrySample&) {});
+            channels_->telemetry.drain([this](const TelemetrySample& s) {
+                if (recording_) {
+                    recording_->telemetry(s);
+                }
+            });
             const TelemetrySample& sample = loop_.lastSample();
             const double depth = sample.insertion_depth_mm;
 
@@ -179,6 +196,13 @@ public:
         loop_.runCycle(t_ + dt, dt);
         result_.insertion_depth_mm = loop_.lastSample().insertion_depth_mm;
         score();
+        if (cycle_.faults() != 0) {
+            record(faultEvent(t_, faultText(cycle_.faults()), result_.end_reason));
+        }
+        record(runEvent(t_, EventKind::Stop, result_.end_reason, result_.final_error_mm));
+        if (recording_) {
+            recording_->finish(result_.end_reason, result_.final_error_mm);
+        }
         return finish(wall_start);
     }
 
@@ -206,23 +230,32 @@ private:
     }
 
     // A plan in force: its schedule goes to the control loop, its shape to the traces.
-    void adopt(const ReplanResult& r) {
+    void adopt(const ReplanResult& r, const std::string& reason) {
         plan_ = r.plan;
-        channels_->schedule.publish(selector_.schedule(plan_));
+        const DutyCycleSchedule schedule = selector_.schedule(plan_);
+        channels_->schedule.publish(schedule);
+        record(planEvent(t_, recordedPlan(plan_, schedule, reason, r.time_ms),
+                         reason != "initial"));
         if (options_.keep_traces) {
             result_.plans.push_back(samplePlan(plan_));
         }
     }
 
     // True when the plan in force after the update reaches the target.
-    bool replanFrom(const Configuration& tip, double depth) {
+    void record(const SessionEvent& e) {
+        if (recording_) {
+            recording_->event(e);
+        }
+    }
+
+    bool replanFrom(const Configuration& tip, double depth, const std::string& reason) {
         problem_.start = tip;
         problem_.start_depth_mm = depth;
         const ReplanResult r = replanner_.update(problem_, termination());
         if (r.outcome == ReplanOutcome::adjusted || r.outcome == ReplanOutcome::replanned ||
             r.outcome == ReplanOutcome::planned || r.outcome == ReplanOutcome::closest_approach) {
             ++result_.replans;
-            adopt(r);
+            adopt(r, reason);
         }
         return r.reaches_target;
     }
@@ -247,7 +280,10 @@ private:
             if (vision_) {
                 vision_->setObstacles(problem_.obstacles);
             }
-            replanFrom(modelTip(sample), depth);
+            record(workspaceChangeEvent(t_, problem_.workspace, problem_.obstacles,
+                                        problem_.safety_margin_mm));
+            record(targetChangeEvent(t_, problem_.target));
+            replanFrom(modelTip(sample), depth, "workspace change");
         }
     }
 
@@ -279,11 +315,16 @@ private:
         } else if (options_.feedback == FeedbackMode::Tracking) {
             ++result_.frames;
             observed = vision_->observe(rig_.needlePolyline(), t_, depth, sample);
+            if (recording_) {
+                recording_->frame(vision_->lastRectified(), t_, result_.frames);
+            }
         }
         if (!observed) {
             return;
         }
         ++result_.updates;
+        record(tipUpdateEvent(t_, *observed,
+                              options_.feedback == FeedbackMode::Operator ? "operator" : "tracking"));
         TipObservationMessage m;
         m.x_mm = observed->position.x();
         m.y_mm = observed->position.y();
@@ -293,11 +334,11 @@ private:
         // Every operator click replans, as in the seed; a tracked tip at every frame replans
         // only when it has left the plan (core/planning/replan_trigger.h).
         if (options_.feedback == FeedbackMode::Operator) {
-            replanFrom(*observed, depth);
+            replanFrom(*observed, depth, "tip update");
         } else if (learnCurvature(observed->angle_rad)) {
-            trigger_.replanned(depth, replanFrom(*observed, depth));
+            trigger_.replanned(depth, replanFrom(*observed, depth, "curvature fit"));
         } else if (trigger_.shouldReplan(*observed, depth, plan_)) {
-            trigger_.replanned(depth, replanFrom(*observed, depth));
+            trigger_.replanned(depth, replanFrom(*observed, depth, "tip update"));
         }
     }
 
@@ -383,6 +424,7 @@ private:
     double curvature_ratio_ = 1.0;
     double last_depth_ = 0.0;
     std::unique_ptr<SimulatedVision> vision_;
+    std::unique_ptr<SimulationRecording> recording_;
     std::vector<ScenarioEvent> events_;
     std::size_t next_event_ = 0;
     Plan plan_;

@@ -33,6 +33,8 @@ struct SimulationOptions {
     // kappa_max.
     double max_sim_time_s = 4 * 3600;
     bool keep_traces = false;      // fill the per-millimetre traces of the result
+    // When set, the run is recorded as a session to this file (simulation_recording.h).
+    std::string record_file;
     // Tracking: the camera delivers a frame every 1/camera_fps, but a frame in which the
     // needle has advanced less than this much depth since the last processed one (and less
     // than `max_frame_gap_s` has passed) shows the tracker the same needle; the simulator

@@ -62,6 +62,7 @@ SimulatedVision::SimulatedVision(const Scenario& scenario, const SimulationOptio
         throw std::runtime_error("simulated camera calibration refused: " + calibration.reason);
     }
     rms_mm_ = calibration.rms_error_mm;
+    px_per_mm_ = calibration.px_per_mm;
     const vision::PlaneRectification rectification(
         calibration.image_to_plane, board_frame.image.size(), calibration.px_per_mm,
         calibration.rectified_size_mm);

@@ -45,12 +45,18 @@ public:
 
     double calibrationRmsMm() const { return rms_mm_; }
 
+    // The last rectified frame (plane millimetres at the calibration's resolution), for the
+    // session recording; empty before the first observe().
+    const cv::Mat& lastRectified() const { return rectified_; }
+    double pixelsPerMm() const { return px_per_mm_; }
+
 private:
     std::unique_ptr<camera::SimulatedCamera> camera_;
     std::unique_ptr<camera::PhantomScene> scene_;
     std::unique_ptr<vision::Rectifier> rectifier_;
     std::unique_ptr<vision::TipTracker> tracker_;
     cv::Mat rectified_;
+    double px_per_mm_ = 0.0;
     double kappa_max_per_mm_ = 0.0;
     double last_depth_mm_ = 0.0;
     std::int64_t frame_index_ = 0;

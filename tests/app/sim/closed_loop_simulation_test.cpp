@@ -1,10 +1,15 @@
 #include "app/sim/closed_loop_simulation.h"
+#include "app/sim/simulation_recording.h"
 
 #include <gtest/gtest.h>
 
 #include <string>
 
+#include <filesystem>
+#include <unistd.h>
+
 #include "core/scenario/scenario_loader.h"
+#include "core/session/session_reader.h"
 
 // The headless closed loop of `needlesteer simulate` (issue 10): repeatable, complete in
 // every feedback mode, and honest about collisions, moved targets and unreachable ones.
@@ -87,6 +92,43 @@ TEST(ClosedLoopSimulation, AnUnreachableTargetEndsWithAReasonNotAHang) {
     EXPECT_FALSE(r.reached);
     EXPECT_FALSE(r.planned);
     EXPECT_NE(r.end_reason.find("no_plan"), std::string::npos) << r.end_reason;
+}
+
+// `simulate --record`: the run as a session the review opens, nothing dropped: one telemetry
+// row per control cycle, one tip-update event per feedback, the plans, start and stop.
+TEST(ClosedLoopSimulation, ARecordedRunIsACompleteSessionWithEveryCycleAndEvent) {
+    const auto dir = std::filesystem::temp_directory_path() /
+                     ("needlesteer-sim-record-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(dir);
+    const auto file = simulationSessionFile(dir, "paper-single-arc", "operator", 2);
+    SimulationOptions o;
+    o.feedback = FeedbackMode::Operator;
+    o.seed = 2;
+    o.record_file = file.string();
+    const SimulationResult r = simulateInsertion(example("paper-single-arc"), o);
+    {
+        SessionReader session(file);
+        EXPECT_EQ(session.info().state, SessionState::Complete);
+        EXPECT_EQ(session.info().source, "simulate");
+        ASSERT_TRUE(session.info().final_error_mm.has_value());
+        EXPECT_NEAR(*session.info().final_error_mm, r.final_error_mm, 1e-9);
+        // One sample per 1 ms cycle of the insertion, plus the final stop cycle.
+        EXPECT_NEAR(static_cast<double>(session.telemetryCount()), r.sim_time_s * 1000.0, 2.0);
+        int tip_updates = 0, plans = 0, starts = 0, stops = 0;
+        for (const SessionEvent& e : session.events()) {
+            tip_updates += e.kind == EventKind::TipUpdate ? 1 : 0;
+            plans += (e.kind == EventKind::Plan || e.kind == EventKind::Replan) ? 1 : 0;
+            starts += e.kind == EventKind::Start ? 1 : 0;
+            stops += e.kind == EventKind::Stop ? 1 : 0;
+        }
+        EXPECT_EQ(tip_updates, r.updates);
+        EXPECT_EQ(plans, 1 + r.replans);
+        EXPECT_EQ(starts, 1);
+        EXPECT_EQ(stops, 1);
+    }
+    // A second run onto the same file is refused, never overwritten.
+    EXPECT_ANY_THROW(simulateInsertion(example("paper-single-arc"), o));
+    std::filesystem::remove_all(dir);
 }
 
 }  // namespace
