@@ -1,5 +1,11 @@
 #include "app/console/procedure_controller.h"
 
+#include <QCoreApplication>
+#include <QPointer>
+#include <QtConcurrent/QtConcurrent>
+
+#include "core/session/event_payloads.h"
+
 #include <cmath>
 
 #include "core/common/angles.h"
@@ -163,6 +169,9 @@ void ProcedureController::acceptAdaptivePlan(const PlanOutcome& outcome) {
     }
     current_plan_ = outcome;
     ++replans_;
+    if (recording_) {
+        recording_->plan(sessionTime(), outcome, true, outcome.adjusted ? "adjusted" : "replanned");
+    }
     if (rig_) {
         rig_->updateSchedule(outcome.schedule);
     }
@@ -201,6 +210,7 @@ void ProcedureController::start() {
         return;
     }
     state_.start();
+    beginRecording();
     digest_.reset();
     measured_tip_.reset();
     replans_ = 0;
@@ -210,9 +220,65 @@ void ProcedureController::start() {
     setPhase(tr("Inserting. Correct the tip with the Tip tool (K) when it drifts; Esc or Space stops."));
 }
 
+double ProcedureController::sessionTime() const {
+    return digest_.latest() ? digest_.latest()->t_s : 0.0;
+}
+
+void ProcedureController::beginRecording() {
+    std::string error;
+    recording_ = InsertionRecording::begin(session_folder_, document_->scenario(), 1000.0, error);
+    if (!recording_) {
+        log(LogLevel::Warning, tr("This insertion is NOT recorded: %1").arg(QString::fromStdString(error)));
+        emit notice(Severity::Warning, QStringLiteral("recording"),
+                    tr("This insertion is not being recorded: %1").arg(QString::fromStdString(error)),
+                    tr("Free disk space or fix the sessions folder's permissions before the next insertion."));
+        return;
+    }
+    log(LogLevel::Info, tr("Recording the session to %1").arg(QString::fromStdString(recording_->file().string())));
+    recording_->event(runEvent(0.0, EventKind::Start, "operator"));
+    if (current_plan_) {
+        recording_->plan(0.0, *current_plan_, false, "initial");
+    }
+}
+
+void ProcedureController::endRecording(const std::string& reason) {
+    if (!recording_) {
+        return;
+    }
+    const std::optional<double> error = distanceToTarget();
+    recording_->event(runEvent(sessionTime(), EventKind::Stop, reason, error));
+    // Finishing drains the queues and joins the recorder thread: off the GUI thread, which
+    // never waits on the disk. The result comes back as a log line.
+    std::shared_ptr<InsertionRecording> closing(std::move(recording_));
+    QPointer<ProcedureController> self(this);
+    (void)QtConcurrent::run([closing, reason, error, self] {
+        closing->finish(reason, error);
+        const QString file = QString::fromStdString(closing->file().string());
+        const QString failure = QString::fromStdString(closing->failure());
+        const auto dropped = closing->dropped();
+        QMetaObject::invokeMethod(
+            qApp,
+            [self, file, failure, dropped] {
+                if (!self) {
+                    return;
+                }
+                if (failure.isEmpty()) {
+                    self->log(LogLevel::Info, tr("Session saved: %1 (%2 dropped).").arg(file).arg(dropped));
+                } else {
+                    self->log(LogLevel::Error, tr("The session recording failed: %1").arg(failure));
+                }
+                emit self->sessionSaved(file, failure.isEmpty());
+            },
+            Qt::QueuedConnection);
+    });
+}
+
 void ProcedureController::pause() {
     if (rig_ && state_.pause()) {
         rig_->pause();
+        if (recording_) {
+            recording_->event(runEvent(sessionTime(), EventKind::Pause, "operator"));
+        }
         log(LogLevel::Info, tr("Paused at %1 mm.").arg(estimatedDepth(), 0, 'f', 1));
         setPhase(tr("Paused: the arm holds the needle. Resume continues the plan."));
     }
@@ -221,6 +287,9 @@ void ProcedureController::pause() {
 void ProcedureController::resume() {
     if (rig_ && state_.resume()) {
         rig_->resume();
+        if (recording_) {
+            recording_->event(runEvent(sessionTime(), EventKind::Resume, "operator"));
+        }
         log(LogLevel::Info, tr("Resumed."));
         setPhase(tr("Inserting. Esc or Space stops."));
     }
@@ -231,6 +300,9 @@ void ProcedureController::stop() {
         rig_->stop();  // first, whatever the state: Stop must never be refused
     }
     if (state_.stop()) {
+        if (recording_) {
+            recording_->event(runEvent(sessionTime(), EventKind::Stop, "operator stop"));
+        }
         log(LogLevel::Warning, tr("STOP by the operator at %1 mm.").arg(estimatedDepth(), 0, 'f', 1));
         setPhase(tr("Stopped: no insertion, no spin; the arm holds its pose. Resume continues, "
                     "Reset starts over."));
@@ -248,6 +320,7 @@ void ProcedureController::reset() {
         rig_->stop();
         rig_.reset();
     }
+    endRecording("reset");
     current_plan_.reset();
     earlier_plans_.clear();
     digest_.reset();
@@ -281,6 +354,9 @@ void ProcedureController::correctTip(const Configuration& tip) {
         rig_->correctTip(tip, depth);
     }
     emit tipCorrectionApplied(t, tip);
+    if (recording_) {
+        recording_->event(tipUpdateEvent(t, tip, "operator"));
+    }
     log(LogLevel::Info, tr("Tip correction %1 at depth %2 mm: (%3, %4) mm, %5°.")
                             .arg(tip_updates_)
                             .arg(depth, 0, 'f', 1)
@@ -326,6 +402,13 @@ void ProcedureController::onScenarioChanged(widgets::ScenarioPart part) {
                                   "keeps the entry it started from."));
         return;
     }
+    if (recording_) {
+        const Scenario& now = document_->scenario();
+        recording_->event(part == widgets::ScenarioPart::Target
+                              ? targetChangeEvent(sessionTime(), now.target)
+                              : workspaceChangeEvent(sessionTime(), now.workspace, now.obstacles,
+                                                     now.safety_margin_mm));
+    }
     // The workspace changed under the needle (section IV-A): adapt from the best tip.
     // The model tip already starts from the last correction (RigSession::correctTip).
     requestAdaptiveReplan(estimatedTip(), tr("a workspace change"));
@@ -337,6 +420,9 @@ void ProcedureController::raiseFault(const QString& what, const QString& todo) {
     }
     state_.fault();
     fault_latched_ = true;
+    if (recording_) {
+        recording_->event(faultEvent(sessionTime(), "rig_fault", what.toStdString()));
+    }
     log(LogLevel::Error, tr("FAULT: %1").arg(what));
     emit notice(Severity::Fault, QStringLiteral("rig-fault"), what, todo);
     setPhase(tr("Fault: %1 %2").arg(what, todo));
@@ -354,6 +440,9 @@ void ProcedureController::tick() {
         faults |= s.fault_flags;
     }
     if (!batch_.empty()) {
+        if (recording_) {
+            recording_->telemetry(batch_);
+        }
         emit telemetryBatch(batch_);
     }
     if (faults != 0 && !fault_latched_ && state_.insertionUnderway() && state_.phase() != RunPhase::Done) {
@@ -373,6 +462,7 @@ void ProcedureController::tick() {
                           .arg((seen->position - document_->scenario().target.position).norm(), 0, 'f', 1);
         }
         log(LogLevel::Info, detail + QStringLiteral("."));
+        endRecording("plan_complete");
         setPhase(detail + tr(". Reset to start again."));
     }
 }

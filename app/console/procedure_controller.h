@@ -1,5 +1,6 @@
 #pragma once
 
+#include <filesystem>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -7,6 +8,7 @@
 
 #include <QObject>
 
+#include "app/console/insertion_recording.h"
 #include "app/console/log_panel.h"
 #include "app/console/notice_banner.h"
 #include "app/console/plan_types.h"
@@ -51,6 +53,11 @@ public:
     Configuration estimatedTip() const;
     std::optional<double> distanceToTarget() const;
     RigSession* rig() const { return rig_.get(); }
+    // Where each insertion's session is written (InsertionRecording::defaultFolder()).
+    void setSessionFolder(const std::filesystem::path& folder) { session_folder_ = folder; }
+    const std::filesystem::path& sessionFolder() const { return session_folder_; }
+    // The session being recorded, or null between insertions.
+    const InsertionRecording* recording() const { return recording_.get(); }
     bool plannerAvailable() const { return planner_ != nullptr; }
     bool replanPending() const { return planner_ != nullptr && planner_->busy(); }
 
@@ -77,6 +84,8 @@ signals:
     void notice(needlesteer::console::NoticeBanner::Severity severity, const QString& key,
                 const QString& what_happened, const QString& what_to_do);
     void noticeCleared(const QString& key);
+    // An insertion's session has been written (ok) or its recording failed.
+    void sessionSaved(const QString& file, bool ok);
     void logMessage(needlesteer::console::LogLevel level, const QString& text);
 
 private:
@@ -85,6 +94,9 @@ private:
     void requestAdaptiveReplan(const Configuration& from, const QString& why);
     void setPhase(const QString& detail);
     void raiseFault(const QString& what, const QString& todo);
+    void beginRecording();
+    void endRecording(const std::string& reason);
+    double sessionTime() const;
     Scenario planningScenario() const;  // the document without the simulation truth
     double estimatedDepth() const;
     void log(LogLevel level, const QString& text) { emit logMessage(level, text); }
@@ -93,6 +105,8 @@ private:
     std::unique_ptr<PlannerThread> planner_;
     RigFactory rig_factory_;
     std::unique_ptr<RigSession> rig_;
+    std::unique_ptr<InsertionRecording> recording_;
+    std::filesystem::path session_folder_ = InsertionRecording::defaultFolder();
     RunState state_;
     std::optional<PlanOutcome> current_plan_;
     std::vector<PlanOutcome> earlier_plans_;

@@ -2,6 +2,9 @@
 #include <cmath>
 #include <cstdio>
 
+#include <filesystem>
+
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
 #include <gtest/gtest.h>
@@ -9,6 +12,8 @@
 #include "app/console/main_window.h"
 #include "app/console/simulated_rig_session.h"
 #include "core/common/angles.h"
+#include "core/session/session_files.h"
+#include "core/session/session_reader.h"
 #include "tests/support/gui_helpers.h"
 
 // Full simulated insertions driven through the real main window with mouse and keys: the
@@ -110,6 +115,12 @@ protected:
 
 TEST_F(InsertionTest, TwoTipCorrectionsBringTheNeedleToTheTarget) {
     open(fastRig());
+    // Every insertion is recorded without being asked (issue 7): into a scratch folder here.
+    const auto sessions = std::filesystem::temp_directory_path() /
+                          ("needlesteer-insertion-test-" + std::to_string(QCoreApplication::applicationPid()));
+    std::filesystem::remove_all(sessions);
+    window->procedure()->setSessionFolder(sessions);
+    QSignalSpy saved(window->procedure(), &ProcedureController::sessionSaved);
     const Eigen::Vector2d target(50.0, 95.0);
     drawScenario(target);
     planAndStart();
@@ -127,6 +138,27 @@ TEST_F(InsertionTest, TwoTipCorrectionsBringTheNeedleToTheTarget) {
     ASSERT_EQ(window->procedure()->phase(), RunPhase::Done) << window->noticeBanner()->text().toStdString();
 
     EXPECT_GE(window->procedure()->replans(), 2);  // every correction replanned
+
+    // The session: complete, every telemetry sample the console saw, both corrections, the
+    // plan and each replan.
+    QTRY_COMPARE_WITH_TIMEOUT(saved.count(), 1, 10000);
+    EXPECT_TRUE(saved.at(0).at(1).toBool());
+    const auto files = listSessionFiles(sessions);
+    ASSERT_EQ(files.size(), 1U);
+    {
+        SessionReader session(files.front());
+        EXPECT_EQ(session.info().state, SessionState::Complete);
+        EXPECT_EQ(session.info().source, "console");
+        EXPECT_EQ(session.telemetryCount(), samples.size());
+        int tip_updates = 0, plans = 0;
+        for (const SessionEvent& e : session.events()) {
+            tip_updates += e.kind == EventKind::TipUpdate ? 1 : 0;
+            plans += (e.kind == EventKind::Plan || e.kind == EventKind::Replan) ? 1 : 0;
+        }
+        EXPECT_EQ(tip_updates, 2);
+        EXPECT_EQ(plans, 1 + window->procedure()->replans());
+    }
+    std::filesystem::remove_all(sessions);
     EXPECT_EQ(window->dutyCyclePlot()->markerCount(), 2);
     EXPECT_EQ(rig()->telemetryDropped(), 0u);
     const Configuration tip = *rig()->observedTip();
