@@ -9,10 +9,15 @@
 namespace needlesteer::widgets {
 
 DutyCyclePlot::DutyCyclePlot(QWidget* parent)
-    : StripChart(tr("Duty cycle reference and spin"), tr("DC (%)"), parent) {
+    // No chart title: the dock that holds the plot already names it, and a short bottom
+    // dock needs the height for the curves.
+    : StripChart(QString(), tr("DC (%)"), parent) {
     addSeries(tr("DC reference"), QColor(0x29, 0xb6, 0xf6), Axis::Left);
     addSeries(tr("ω"), QColor(0xff, 0xb7, 0x4d), Axis::Right);
     setRightAxis(tr("ω (deg/s)"));
+    setLabelFormat(Axis::Left, QStringLiteral("%.0f"));
+    setLabelFormat(Axis::Right, QStringLiteral("%.0f"));
+    setTimeAxisText(true, false);
     setFixedRange(Axis::Left, 0.0, 105.0);
     setOmegaRef(360.0);
 }
@@ -32,8 +37,8 @@ InsertionErrorPlots::InsertionErrorPlots(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(0, 0, 0, 0);
     layout->setSpacing(2);
-    const QString titles[4] = {tr("β error (deg)"), tr("x error (mm)"), tr("y error (mm)"),
-                               tr("ν error (mm/s)")};
+    // Short axis titles: a vertical title longer than the strip is elided to "...".
+    const QString titles[4] = {tr("β (°)"), tr("x (mm)"), tr("y (mm)"), tr("ν (mm/s)")};
     const QColor colours[4] = {QColor(0xce, 0x93, 0xd8), QColor(0x81, 0xc7, 0x84),
                                QColor(0x4f, 0xc3, 0xf7), QColor(0xff, 0xd5, 0x4f)};
     const double spans[4] = {0.2, 0.2, 0.2, 0.2};
@@ -43,6 +48,9 @@ InsertionErrorPlots::InsertionErrorPlots(QWidget* parent) : QWidget(parent) {
         strips_[i]->setMinimumSpan(StripChart::Axis::Left, spans[i]);
         strips_[i]->chart()->legend()->hide();
         strips_[i]->setMinimumHeight(90);
+        strips_[i]->setLabelFormat(StripChart::Axis::Left, QStringLiteral("%.2f"));
+        const bool last = i + 1 == strips_.size();
+        strips_[i]->setTimeAxisText(last, false);
         layout->addWidget(strips_[i]);
     }
 }

@@ -67,6 +67,9 @@ StripChart::StripChart(const QString& title, const QString& left_label, QWidget*
     left_.axis = new QValueAxis(chart);
     left_.axis->setTitleText(left_label);
     left_.axis->setRange(-1.0, 1.0);
+    // Three ticks: a short strip has room for three readable labels, not five elided ones.
+    left_.axis->setTickCount(3);
+    left_.axis->setLabelFormat(QStringLiteral("%.2g"));
     styleAxis(left_.axis);
     chart->addAxis(left_.axis, Qt::AlignLeft);
 
@@ -83,6 +86,8 @@ void StripChart::setRightAxis(const QString& label) {
         right_.axis = new QValueAxis(chart());
         styleAxis(right_.axis);
         right_.axis->setRange(-1.0, 1.0);
+        right_.axis->setTickCount(3);
+        right_.axis->setLabelFormat(QStringLiteral("%.3g"));
         chart()->addAxis(right_.axis, Qt::AlignRight);
     }
     right_.axis->setTitleText(label);
@@ -115,6 +120,17 @@ void StripChart::setFixedRange(Axis axis, double low, double high) {
     }
     state.fixed = true;
     state.axis->setRange(low, high);
+}
+
+void StripChart::setTimeAxisText(bool labels, bool title) {
+    time_axis_->setLabelsVisible(labels);
+    time_axis_->setTitleVisible(title);
+}
+
+void StripChart::setLabelFormat(Axis axis, const QString& format) {
+    if (QValueAxis* a = axisState(axis).axis) {
+        a->setLabelFormat(format);
+    }
 }
 
 void StripChart::setMinimumSpan(Axis axis, double span) { axisState(axis).min_span = span; }

@@ -26,6 +26,11 @@ public:
     void setRightAxis(const QString& label);
     // A fixed value range; otherwise the axis follows the data (and always shows 0).
     void setFixedRange(Axis axis, double low, double high);
+    // printf-style tick label format of an axis ("%.2g" by default).
+    void setLabelFormat(Axis axis, const QString& format);
+    // Whether the time axis shows its tick labels and its title; a stack of short strips
+    // shows them on the last one only (on each, Qt would elide them to "...").
+    void setTimeAxisText(bool labels, bool title);
     void setMinimumSpan(Axis axis, double span);
 
     void add(int series, double t_s, double value);
