@@ -20,6 +20,10 @@ trap 'rm -rf "$tmp"' EXIT
 field() {  # field NAME FILE: a number from the summary line (last line) of a --json run
     tail -n 1 "$2" | sed -n "s/.*\"$1\":\([-0-9.e+]*\).*/\1/p"
 }
+speedup() {  # simulated time over wall time, summed over the runs (each run on one core)
+    grep -v '"summary"' "$1" | sed -n 's/.*"sim_time_s":\([-0-9.e+]*\).*"wall_time_s":\([-0-9.e+]*\).*/\1 \2/p' |
+        awk '{s += $1; w += $2} END {if (w > 0) printf "%.0f", s / w; else print "-"}'
+}
 percent() { awk -v v="$1" 'BEGIN {printf "%.0f", v * 100}'; }
 mean_field() {  # mean of NAME over the per-run lines
     grep -v '"summary"' "$2" | sed -n "s/.*\"$1\":\([-0-9.e+]*\).*/\1/p" |
@@ -59,18 +63,19 @@ mean_field() {  # mean of NAME over the per-run lines
         echo
         sed -n 's/.*"description": "\(.*\)",$/\1/p' "$file" | head -n 1
         echo
-        echo "| feedback | median final error (mm) | p95 (mm) | reached | collisions | mean updates | mean replans | mean simulated insertion (s) | mean wall time (s) |"
-        echo "|---|---|---|---|---|---|---|---|---|"
+        echo "| feedback | median final error (mm) | p95 (mm) | reached | collisions | mean updates | mean replans | mean simulated insertion (s) | mean wall time (s) | x real time |"
+        echo "|---|---|---|---|---|---|---|---|---|---|"
         for mode in none operator tracking; do
             log=$tmp/$scenario-$mode.jsonl
             "$exe" simulate "$file" --feedback "$mode" --runs "$runs" --json \
                 --plot "$figures/$scenario-$mode.png" >"$log"
-            printf '| %s | %.2f | %.2f | %s%% | %s%% | %s | %s | %s | %s |\n' "$mode" \
+            printf '| %s | %.2f | %.2f | %s%% | %s%% | %s | %s | %s | %s | %s |\n' "$mode" \
                 "$(field median_final_error_mm "$log")" "$(field p95_final_error_mm "$log")" \
                 "$(percent "$(field reach_rate "$log")")" \
                 "$(percent "$(field collision_rate "$log")")" \
                 "$(mean_field updates "$log")" "$(mean_field replans "$log")" \
-                "$(mean_field sim_time_s "$log")" "$(mean_field wall_time_s "$log")"
+                "$(mean_field sim_time_s "$log")" "$(mean_field wall_time_s "$log")" \
+                "$(speedup "$log")"
         done
         echo
         for mode in none operator tracking; do
@@ -78,6 +83,24 @@ mean_field() {  # mean of NAME over the per-run lines
             echo
         done
     done
+    echo "## Reading the tables"
+    echo
+    echo "- \`none\` misses by the scenario's uncertainty: the plan is followed faithfully (the"
+    echo "  insertion control errors stay far below it), but the tissue is not the identified one."
+    echo "- \`operator\` corrects late: the 1.5 mm trigger fires only once the needle is well off, and"
+    echo "  a dragged orientation is degrees off. The console fuses the dragged heading with the chord"
+    echo "  from the last known point (core/needle/click_heading_fusion.h) and, when the target is"
+    echo "  out of reach from the corrected tip, steers to the closest approach instead of keeping a"
+    echo "  stale plan. With few clicks it cannot learn that the tissue curves less than identified."
+    echo "- \`tracking\` sees the tip in every frame, replans when it leaves the plan"
+    echo "  (core/planning/replan_trigger.h) and fits the achieved-to-identified curvature ratio"
+    echo "  online (core/needle/curvature_ratio_estimator.h), so its plans use the tissue's real"
+    echo "  kappa_max after the first few centimetres."
+    echo "- Collisions are those of the simulated true tip with the obstacles as they are at that"
+    echo "  moment; the planner's safety margin is not counted as a collision."
+    echo "- Simulated insertion times follow (3): nu = delta_s DC / T_rot, so paths near kappa_max"
+    echo "  (small DC) insert slowly; a DC below 0.05 runs as pure insertion."
+    echo
     echo "## Command"
     echo
     echo '```sh'

@@ -61,7 +61,13 @@ std::string usage() {
         "\n"
         "Options:\n"
         "  --help       show this help and exit\n"
-        "  --version    show the version and exit\n";
+        "  --version    show the version and exit\n"
+        "  --config FILE            rig configuration (docs/rig-configuration.md)\n"
+        "  --screenshot FILE.png    perform a simulated insertion, save the window, quit\n"
+        "  --screenshot-depth MM    depth of that picture (default 40)\n"
+        "\n"
+        "Every insertion is recorded to $NEEDLESTEER_SESSION_DIR, else\n"
+        "~/.local/share/needlesteer/sessions.\n";
     if (!commands().empty()) {
         text += "\nCommands:\n";
         for (const Command& c : commands()) {
