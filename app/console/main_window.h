@@ -74,6 +74,12 @@ private:
                   const QString& todo);
     void updateTitle();
     void openDialog();
+    void openSessionDialog();
+public:
+    // Opens a recorded session in a review window (File > Open session); false with a
+    // message box when the file is not a readable session.
+    bool openSessionFile(const QString& path);
+private:
     void saveDialog(bool ask_path);
     bool maybeDiscardChanges();
     void addRecentFile(const QString& path);

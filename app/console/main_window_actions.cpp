@@ -72,6 +72,10 @@ void MainWindow::buildActions() {
     auto* example = makeAction(QStringLiteral("openExample"), tr("Open the paper's example"),
                                QKeySequence(), tr("Open the paper-single-arc example scenario"));
     auto* quit = makeAction(QStringLiteral("quit"), tr("&Quit"), QKeySequence::Quit, tr("Quit the console"));
+    auto* open_session = makeAction(QStringLiteral("openSession"), tr("Open s&ession…"),
+                                    QKeySequence(tr("Ctrl+E")),
+                                    tr("Review a recorded insertion (video, overlays, plots, events)"));
+    connect(open_session, &QAction::triggered, this, &MainWindow::openSessionDialog);
     connect(open, &QAction::triggered, this, &MainWindow::openDialog);
     connect(save, &QAction::triggered, this, [this] { saveDialog(false); });
     connect(save_as, &QAction::triggered, this, [this] { saveDialog(true); });
@@ -157,6 +161,7 @@ void MainWindow::buildMenus() {
     file->addAction(action(QStringLiteral("open")));
     recent_menu_ = file->addMenu(tr("Open &recent"));
     file->addAction(action(QStringLiteral("openExample")));
+    file->addAction(action(QStringLiteral("openSession")));
     file->addSeparator();
     file->addAction(action(QStringLiteral("save")));
     file->addAction(action(QStringLiteral("saveAs")));

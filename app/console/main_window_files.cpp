@@ -10,6 +10,10 @@
 #include "app/console/scenario_files.h"
 #include "app/console/settings_dialog.h"
 #include "core/common/version.h"
+#include "core/session/session_error.h"
+#include "core/session/session_replay.h"
+#include "widgets/review/replay_clock.h"
+#include "widgets/review/review_window.h"
 
 namespace needlesteer::console {
 
@@ -88,6 +92,41 @@ void MainWindow::openDialog() {
     if (!path.isEmpty()) {
         openScenarioFile(path);
     }
+}
+
+void MainWindow::openSessionDialog() {
+    const QString dir = QString::fromStdString(procedure_->sessionFolder().string());
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open session"), dir, tr("Sessions (*.nsession.sqlite);;All files (*)"));
+    if (!path.isEmpty()) {
+        openSessionFile(path);
+    }
+}
+
+bool MainWindow::openSessionFile(const QString& path) {
+    std::unique_ptr<SessionReplay> replay;
+    try {
+        replay = std::make_unique<SessionReplay>(path.toStdString());
+    } catch (const SessionError& e) {
+        log_->log(LogLevel::Error, tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())));
+        onNotice(NoticeBanner::Severity::Warning, QStringLiteral("open-session"),
+                 tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())),
+                 tr("Choose a session recorded by needlesteer (.nsession.sqlite)."));
+        return false;
+    }
+    for (const std::string& warning : replay->warnings()) {
+        log_->log(LogLevel::Warning, tr("Session %1: %2").arg(path, QString::fromStdString(warning)));
+    }
+    // The clock and its ticker live as long as the window: children created after the
+    // window's own widgets, so they are deleted after them.
+    auto* clock = new review::ReplayClock();
+    auto* window = new review::ReviewWindow(std::move(replay), *clock);
+    clock->setParent(window);
+    new review::ReplayTicker(*clock, 33, window);
+    window->setAttribute(Qt::WA_DeleteOnClose);
+    window->show();
+    log_->log(LogLevel::Info, tr("Reviewing %1.").arg(path));
+    return true;
 }
 
 void MainWindow::saveDialog(bool ask_path) {

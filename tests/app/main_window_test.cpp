@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include "app/console/main_window.h"
+#include "app/sim/closed_loop_simulation.h"
+#include "widgets/review/review_window.h"
 #include "core/common/angles.h"
 #include "core/common/version.h"
 #include "tests/support/gui_helpers.h"
@@ -55,6 +57,36 @@ TEST_F(MainWindowTest, OpensOnThePaperExampleWithStopAlwaysAvailable) {
     EXPECT_TRUE(window->action("stop")->isEnabled());
     EXPECT_TRUE(window->stopButton()->isVisible());
     EXPECT_EQ(window->procedurePanel()->valueText("phase"), "SET UP");
+}
+
+// File > Open session: a recorded insertion opens in a review window; a file that is not a
+// session says so in the banner and opens nothing.
+TEST_F(MainWindowTest, OpenSessionReviewsARecordedInsertionAndRefusesOtherFiles) {
+    QTemporaryDir dir;
+    const std::string file = (dir.path() + QStringLiteral("/run.nsession.sqlite")).toStdString();
+    sim::SimulationOptions options;
+    options.record_file = file;
+    sim::simulateInsertion(test::sampleScenario(), options);
+
+    const auto reviews = [] {
+        int n = 0;
+        for (QWidget* w : QApplication::topLevelWidgets()) {
+            n += qobject_cast<review::ReviewWindow*>(w) != nullptr && w->isVisible() ? 1 : 0;
+        }
+        return n;
+    };
+    EXPECT_FALSE(window->openSessionFile(QStringLiteral(NEEDLESTEER_TEST_RESOURCES "/console/truncated.json")));
+    EXPECT_TRUE(window->noticeBanner()->text().contains(QStringLiteral("Cannot open the session")))
+        << window->noticeBanner()->text().toStdString();
+    EXPECT_EQ(reviews(), 0);
+    ASSERT_TRUE(window->openSessionFile(QString::fromStdString(file)));
+    EXPECT_EQ(reviews(), 1);
+    for (QWidget* w : QApplication::topLevelWidgets()) {
+        if (qobject_cast<review::ReviewWindow*>(w) != nullptr) {
+            w->close();  // WA_DeleteOnClose
+        }
+    }
+    QApplication::processEvents();
 }
 
 TEST_F(MainWindowTest, OpeningAMalformedScenarioShowsTheErrorAndChangesNothing) {

@@ -19,7 +19,8 @@ for lib in libqt5widgets5 libqt5core5a libstdc++6 libc6; do
 done
 
 files=$(dpkg-deb -c "$deb" | awk '{print $6}')
-for f in ./usr/bin/needlesteer ./usr/share/applications/needlesteer.desktop \
+for f in ./usr/bin/needlesteer ./usr/bin/needlesteer-controller \
+         ./usr/share/applications/needlesteer.desktop \
          ./usr/share/icons/hicolor/scalable/apps/needlesteer.svg \
          ./usr/share/metainfo/io.needlesteer.console.metainfo.xml \
          ./usr/share/needlesteer/scenarios/paper-single-arc.json; do
