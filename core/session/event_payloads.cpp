@@ -163,6 +163,24 @@ SessionEvent planEvent(double t_s, const RecordedPlan& plan, bool is_replan) {
                       {"schedule", {{"plan_id", plan.schedule.plan_id}, {"segments", segments}}}});
 }
 
+namespace {
+// A plan id is a whole number >= 0; anything else (-1.5, 1e300) reads as `fallback` rather
+// than an undefined conversion (found by fuzz/session_event_fuzz.cpp's inputs).
+std::uint64_t readPlanId(const json& object, std::uint64_t fallback) {
+    if (!object.contains("plan_id")) {
+        return fallback;
+    }
+    const json& v = object.at("plan_id");
+    if (v.is_number_unsigned()) {
+        return v.get<std::uint64_t>();
+    }
+    if (v.is_number_integer() && v.get<std::int64_t>() >= 0) {
+        return static_cast<std::uint64_t>(v.get<std::int64_t>());
+    }
+    return fallback;
+}
+}  // namespace
+
 std::optional<RecordedPlan> parsePlanPayload(const std::string& payload_json) {
     const json j = parseObject(payload_json);
     if (!j.is_object() || !j.contains("arcs")) {
@@ -170,7 +188,7 @@ std::optional<RecordedPlan> parsePlanPayload(const std::string& payload_json) {
     }
     try {
         RecordedPlan plan;
-        plan.plan_id = j.value("plan_id", std::uint64_t{0});
+        plan.plan_id = readPlanId(j, 0);
         plan.reason = j.value("reason", std::string());
         plan.planning_time_ms = j.value("planning_time_ms", 0.0);
         for (const auto& a : j.at("arcs")) {
@@ -180,7 +198,7 @@ std::optional<RecordedPlan> parsePlanPayload(const std::string& payload_json) {
         }
         if (j.contains("schedule")) {
             const json& s = j.at("schedule");
-            plan.schedule.plan_id = s.value("plan_id", plan.plan_id);
+            plan.schedule.plan_id = readPlanId(s, plan.plan_id);
             for (const auto& seg : s.at("segments")) {
                 if (plan.schedule.count >= DutyCycleSchedule::kCapacity) {
                     break;
@@ -189,7 +207,9 @@ std::optional<RecordedPlan> parsePlanPayload(const std::string& payload_json) {
                 out.from_depth_mm = seg.at("from_depth_mm").get<double>();
                 out.to_depth_mm = seg.at("to_depth_mm").get<double>();
                 out.duty_cycle = seg.at("duty_cycle").get<double>();
-                out.direction = seg.value("direction", 1);
+                // Any number converts to int without overflow: only the sign matters.
+                const json& d = seg.contains("direction") ? seg.at("direction") : json(1);
+                out.direction = d.get<double>() < 0.0 ? -1 : 1;
             }
         }
         return plan;

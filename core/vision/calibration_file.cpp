@@ -108,7 +108,9 @@ CameraCalibration parseCalibration(const std::string& text, const std::string& s
     json doc;
     try {
         doc = json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
+        // parse_error for broken syntax, out_of_range for a number no double holds (1e999):
+        // both are a bad file, never a crash (found by fuzz/calibration_fuzz.cpp).
         throw CalibrationFileError(source_name +
                                    ": not valid JSON (corrupt or truncated calibration file): " +
                                    e.what());

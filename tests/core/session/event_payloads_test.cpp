@@ -81,6 +81,21 @@ TEST(PlanPayload, MalformedPayloadsAreNotPlans) {
     EXPECT_FALSE(parseTipUpdatePayload(R"({"position": "here"})").has_value());
 }
 
+// Found by reading what fuzz/session_event_fuzz.cpp exercises: numbers no int or unsigned
+// holds were undefined conversions. Now a bad id reads as none and only a direction's sign
+// counts.
+TEST(PlanPayload, OutOfRangeNumbersAreReadSafely) {
+    const auto a = parsePlanPayload(R"({"arcs":[],"plan_id":-1.5,"schedule":{"plan_id":1e300,
+        "segments":[{"from_depth_mm":0,"to_depth_mm":1,"duty_cycle":0.5,"direction":-1e300}]}})");
+    ASSERT_TRUE(a.has_value());
+    EXPECT_EQ(a->plan_id, 0U);
+    EXPECT_EQ(a->schedule.plan_id, 0U);
+    ASSERT_EQ(a->schedule.count, 1);
+    EXPECT_EQ(a->schedule.segments[0].direction, -1);
+    EXPECT_FALSE(parsePlanPayload(R"({"arcs":[],"schedule":{"segments":[{"from_depth_mm":0,
+        "to_depth_mm":1,"duty_cycle":0.5,"direction":"left"}]}})").has_value());
+}
+
 TEST(PlanPayload, AScheduleLongerThanTheCapacityIsCutNotOverrun) {
     std::string segments;
     for (int i = 0; i < 100; ++i) {

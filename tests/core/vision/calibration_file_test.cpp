@@ -90,6 +90,14 @@ TEST(CalibrationFile, RefusesATruncatedFile) {
     }
 }
 
+// Found by fuzz/calibration_fuzz.cpp: a number beyond a double's range was an uncaught
+// json::out_of_range (std::terminate) instead of a refusal.
+TEST(CalibrationFile, ANumberBeyondADoubleIsARefusalNotACrash) {
+    const std::string e =
+        errorOf(R"({"format":"needlesteer.calibration/1","rms_error_mm":1e999})", "big.json");
+    EXPECT_NE(e.find("big.json: not valid JSON"), std::string::npos) << e;
+}
+
 TEST(CalibrationFile, NamesTheKeyThatIsWrong) {
     const std::string good = calibrationToJson(sampleCalibration());
     const auto replaced = [&](const std::string& from, const std::string& to) {
