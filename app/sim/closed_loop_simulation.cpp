@@ -20,7 +20,9 @@
 #include "core/needle/curvature_ratio_estimator.h"
 #include "core/needle/unicycle_model.h"
 #include "core/planning/adaptive_replanner.h"
+#include "core/planning/plan_following.h"
 #include "core/planning/planning_problem.h"
+#include "core/planning/validity_checker.h"
 #include "core/planning/reference_selector.h"
 #include "core/planning/replan_trigger.h"
 #include "core/planning/termination_condition.h"
@@ -93,6 +95,8 @@ std::string faultText(std::uint32_t faults) {
     }
     return text;
 }
+
+constexpr double kStopLookaheadMm = 8.0;
 
 // The closed loop of one run; see the header. Owns the rig, the steering loop and the
 // planner side, and steps them all in simulated time.
@@ -178,6 +182,7 @@ public:
                 effectiveCurvature(kappa_identified_, sample.dc_reference, sample.direction));
             last_depth_ = depth;
             applyEventsUpTo(depth, sample);
+            checkStalePlan(depth, sample);
             watchTruth(depth);
             if (t_ + 1e-12 >= next_frame_t) {
                 next_frame_t += frame_period;
@@ -242,6 +247,30 @@ private:
     }
 
     // True when the plan in force after the update reaches the target.
+    // While no path from the tip has been found (the last plan kept, section IV-A), the needle
+    // follows that plan's curvatures from where the system believes the tip is. Every
+    // millimetre: if that path enters an obstacle or leaves the workspace within the next
+    // kStopLookaheadMm, stop, as an operator would, rather than cut into it. Further away,
+    // the next replans may still find a way.
+    void checkStalePlan(double depth, const TelemetrySample& sample) {
+        if (!stale_plan_ || depth < next_stale_check_mm_) {
+            return;
+        }
+        next_stale_check_mm_ = depth + 1.0;
+        // The model tip restarts from every observation (SteeringCycle::observeTip): the
+        // system's best belief of the tip now.
+        if (!followingIsSafe(plan_, modelTip(sample), depth, zeroMarginValidator(), kStopLookaheadMm)) {
+            result_.end_reason = "stopped: no collision-free path from the tip";
+            record(logEvent(t_, "error", result_.end_reason + " (" + stale_message_ + ")"));
+        }
+    }
+
+    ArcMotionValidator zeroMarginValidator() {
+        zero_margin_checker_ = std::make_unique<StateValidityChecker>(problem_.workspace,
+                                                                      problem_.obstacles, 0.0);
+        return ArcMotionValidator(*zero_margin_checker_);
+    }
+
     void record(const SessionEvent& e) {
         if (recording_) {
             recording_->event(e);
@@ -257,6 +286,8 @@ private:
             ++result_.replans;
             adopt(r, reason);
         }
+        stale_plan_ = r.outcome == ReplanOutcome::kept_previous;
+        stale_message_ = r.message;
         return r.reaches_target;
     }
 
@@ -425,6 +456,11 @@ private:
     double last_depth_ = 0.0;
     std::unique_ptr<SimulatedVision> vision_;
     std::unique_ptr<SimulationRecording> recording_;
+    std::unique_ptr<StateValidityChecker> zero_margin_checker_;
+    bool stale_plan_ = false;
+    std::string stale_message_;
+    double next_stale_check_mm_ = 0.0;
+
     std::vector<ScenarioEvent> events_;
     std::size_t next_event_ = 0;
     Plan plan_;

@@ -85,6 +85,24 @@ TEST(ClosedLoopSimulation, AMovedTargetIsFollowedAndANewObstacleAvoided) {
     EXPECT_LT(r.final_error_mm, 1.0);
 }
 
+// A wall appears across the workspace 20 mm deep: no path exists any more, and the needle,
+// which would cut into it following its last plan, stops short of it instead.
+TEST(ClosedLoopSimulation, ANeedleWithNoPathLeftStopsBeforeAnObstacle) {
+    Scenario s = example("paper-single-arc");
+    ScenarioEvent wall;
+    wall.at_depth_mm = 20.0;
+    wall.action = Obstacle{"wall", Polygon{{{0, 60}, {100, 60}, {100, 66}, {0, 66}}}};
+    s.simulation->events.push_back(wall);
+    for (FeedbackMode mode : {FeedbackMode::None, FeedbackMode::Tracking}) {
+        const SimulationResult r = run(s, mode, 1);
+        EXPECT_FALSE(r.collided) << toString(mode);
+        EXPECT_FALSE(r.reached);
+        EXPECT_EQ(r.end_reason, "stopped: no collision-free path from the tip") << toString(mode);
+        EXPECT_LT(r.insertion_depth_mm, 60.0);
+        EXPECT_GT(r.insertion_depth_mm, 40.0);  // not before the wall is near
+    }
+}
+
 TEST(ClosedLoopSimulation, AnUnreachableTargetEndsWithAReasonNotAHang) {
     Scenario s = example("paper-single-arc");
     s.target.position = {95.0, 20.0};  // far to the side, just below the entry
