@@ -4,6 +4,8 @@
 #include <QPointer>
 #include <QtConcurrent/QtConcurrent>
 
+#include "core/planning/plan_following.h"
+#include "core/planning/validity_checker.h"
 #include "core/session/event_payloads.h"
 
 #include <cmath>
@@ -158,9 +160,13 @@ void ProcedureController::acceptAdaptivePlan(const PlanOutcome& outcome) {
         emit notice(Severity::Warning, QStringLiteral("replan-failed"),
                     tr("Replanning found no valid path (%1); the last plan stays in force.")
                         .arg(QString::fromStdString(outcome.reason)),
-                    tr("Correct the tip again, or press Stop if the needle is off course."));
+                    tr("Correct the tip again, or press Stop if the needle is off course. The "
+                       "console stops by itself before the needle would reach an obstacle."));
+        stale_plan_ = true;
+        next_stale_check_mm_ = 0.0;
         return;
     }
+    stale_plan_ = false;
     if (current_plan_) {
         earlier_plans_.push_back(*current_plan_);
         if (static_cast<int>(earlier_plans_.size()) > kEarlierPlansKept) {
@@ -210,6 +216,7 @@ void ProcedureController::start() {
         return;
     }
     state_.start();
+    stale_plan_ = false;
     beginRecording();
     digest_.reset();
     measured_tip_.reset();
@@ -321,6 +328,7 @@ void ProcedureController::reset() {
         rig_.reset();
     }
     endRecording("reset");
+    stale_plan_ = false;
     current_plan_.reset();
     earlier_plans_.clear();
     digest_.reset();
@@ -414,6 +422,51 @@ void ProcedureController::onScenarioChanged(widgets::ScenarioPart part) {
     requestAdaptiveReplan(estimatedTip(), tr("a workspace change"));
 }
 
+// While no path from the tip has been found, the needle follows the last plan's curvatures
+// from where it is (core/planning/plan_following.h). Every millimetre of insertion: if that
+// path reaches an obstacle or the workspace border within kStaleLookaheadMm, stop the motion,
+// as the operator would, before the needle cuts into it.
+void ProcedureController::checkStalePlan() {
+    if (!stale_plan_ || !current_plan_ || state_.phase() != RunPhase::Inserting) {
+        return;
+    }
+    const double depth = estimatedDepth();
+    if (depth < next_stale_check_mm_) {
+        return;
+    }
+    next_stale_check_mm_ = depth + 1.0;
+    Plan plan;
+    plan.start_depth_mm = current_plan_->start_depth_mm;
+    plan.arcs = current_plan_->path;
+    if (!plan.arcs.empty()) {
+        plan.start = plan.arcs.front().start;
+    }
+    const Scenario& now = document_->scenario();
+    const StateValidityChecker checker(now.workspace, now.obstacles, 0.0);
+    if (!followingIsSafe(plan, estimatedTip(), depth, ArcMotionValidator(checker),
+                         kStaleLookaheadMm)) {
+        if (rig_) {
+            rig_->stop();
+        }
+        state_.stop();
+        stale_plan_ = false;
+        log(LogLevel::Error, tr("STOP: no path from the tip, and the last plan would reach an "
+                                "obstacle or the border within %1 mm.")
+                                 .arg(kStaleLookaheadMm, 0, 'f', 0));
+        if (recording_) {
+            recording_->event(faultEvent(sessionTime(), "no_safe_path",
+                                         "stopped: the last plan would reach an obstacle"));
+        }
+        emit notice(Severity::Fault, QStringLiteral("no-safe-path"),
+                    tr("Stopped: no path from the tip, and the last plan would reach an obstacle "
+                       "or the workspace border within %1 mm.")
+                        .arg(kStaleLookaheadMm, 0, 'f', 0),
+                    tr("Correct the tip if the image shows it elsewhere, or change the "
+                       "workspace; Resume continues, Reset starts over."));
+        setPhase(tr("Stopped before an obstacle: no path from the tip."));
+    }
+}
+
 void ProcedureController::raiseFault(const QString& what, const QString& todo) {
     if (rig_) {
         rig_->stop();
@@ -450,6 +503,7 @@ void ProcedureController::tick() {
                    tr("The arm holds its pose. Read the log, fix the cause, then Reset."));
         return;
     }
+    checkStalePlan();
     if (state_.phase() == RunPhase::Inserting && rig_->insertionComplete()) {
         state_.finished();
         const auto d = distanceToTarget();

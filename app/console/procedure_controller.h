@@ -95,6 +95,7 @@ private:
     void setPhase(const QString& detail);
     void raiseFault(const QString& what, const QString& todo);
     void beginRecording();
+    void checkStalePlan();
     void endRecording(const std::string& reason);
     double sessionTime() const;
     Scenario planningScenario() const;  // the document without the simulation truth
@@ -117,6 +118,9 @@ private:
     int replans_ = 0;
     int tip_updates_ = 0;
     bool fault_latched_ = false;
+    bool stale_plan_ = false;  // the last replan found no path: the plan in force is older
+    double next_stale_check_mm_ = 0.0;
+    static constexpr double kStaleLookaheadMm = 8.0;
 };
 
 }  // namespace needlesteer::console
