@@ -56,7 +56,9 @@ RecordedCamera::RecordedCamera(const std::string& path, double fps) : path_(path
         size_ = first.size();
         return;
     }
-    if (!video_.open(path, cv::CAP_ANY) || !video_.isOpened()) {
+    // FFmpeg only: CAP_ANY would also try GStreamer and gPhoto2, which probe the USB bus for
+    // cameras (slow, and their plugins leak what they find) before reading a file.
+    if (!video_.open(path, cv::CAP_FFMPEG) || !video_.isOpened()) {
         throw CameraError(path + ": not a video file OpenCV can read");
     }
     if (!video_.read(first_video_frame_) || first_video_frame_.empty()) {
