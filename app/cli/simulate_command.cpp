@@ -41,6 +41,9 @@ Arguments simulateArguments() {
         .option("jobs", true, "parallel runs (default: all cores)")
         .option("plot", true,
                 "write a PNG of the runs: paths on the plane and error against depth")
+        .option("stop-without-safe-path", false,
+                "stop when no path is found and the last plan would reach an obstacle within "
+                "3 mm")
         .option("all-frames", false,
                 "tracking: render and track every camera frame, even those in which the "
                 "needle has not advanced 0.1 mm")
@@ -131,6 +134,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
             plot_path = *a.value("plot");
             options.keep_traces = true;
         }
+        options.stop_without_safe_path = a.has("stop-without-safe-path");
         if (a.has("all-frames")) {
             options.min_frame_depth_step_mm = 0.0;
         }

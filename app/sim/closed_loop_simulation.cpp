@@ -96,7 +96,7 @@ std::string faultText(std::uint32_t faults) {
     return text;
 }
 
-constexpr double kStopLookaheadMm = 8.0;
+constexpr double kStopLookaheadMm = 3.0;
 
 // The closed loop of one run; see the header. Owns the rig, the steering loop and the
 // planner side, and steps them all in simulated time.
@@ -253,13 +253,23 @@ private:
     // kStopLookaheadMm, stop, as an operator would, rather than cut into it. Further away,
     // the next replans may still find a way.
     void checkStalePlan(double depth, const TelemetrySample& sample) {
-        if (!stale_plan_ || depth < next_stale_check_mm_) {
+        if (!options_.stop_without_safe_path || !stale_plan_ || depth < next_stale_check_mm_) {
             return;
         }
         next_stale_check_mm_ = depth + 1.0;
         // The model tip restarts from every observation (SteeringCycle::observeTip): the
         // system's best belief of the tip now.
-        if (!followingIsSafe(plan_, modelTip(sample), depth, zeroMarginValidator(), kStopLookaheadMm)) {
+        if (followingIsSafe(plan_, modelTip(sample), depth, zeroMarginValidator(),
+                            kStopLookaheadMm)) {
+            return;
+        }
+        // Danger ahead: one more replan from the tip now, before stopping.
+        if (replanFrom(modelTip(sample), depth, "no safe path ahead")) {
+            trigger_.replanned(depth, true);
+            return;
+        }
+        if (!followingIsSafe(plan_, modelTip(sample), depth, zeroMarginValidator(),
+                             kStopLookaheadMm)) {
             result_.end_reason = "stopped: no collision-free path from the tip";
             record(logEvent(t_, "error", result_.end_reason + " (" + stale_message_ + ")"));
         }

@@ -33,6 +33,12 @@ struct SimulationOptions {
     // kappa_max.
     double max_sim_time_s = 4 * 3600;
     bool keep_traces = false;      // fill the per-millimetre traces of the result
+    // While no path from the tip is found and the last plan, followed from the believed tip,
+    // would reach an obstacle or the border within 3 mm: replan once more, then stop the
+    // insertion ("stopped: no collision-free path from the tip"), as the console does
+    // (`--stop-without-safe-path`). Off by default: on narrow-gap it also stops runs that later
+    // replans would have saved (2 of 20 with tracking), see docs/results.md.
+    bool stop_without_safe_path = false;
     // When set, the run is recorded as a session to this file (simulation_recording.h).
     std::string record_file;
     // Tracking: the camera delivers a frame every 1/camera_fps, but a frame in which the

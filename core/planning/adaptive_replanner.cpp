@@ -201,16 +201,6 @@ std::optional<Arc> AdaptiveReplanner::closestApproach(const PlanningProblem& pro
                                   std::sin(problem.start.angle_rad));
     const Eigen::Vector2d to_target = problem.target.position - problem.start.position;
     const double side = heading.x() * to_target.y() - heading.y() * to_target.x();
-    // Only a target out of the needle's reach gets a closest approach: when the arc tangent
-    // to the tip through the target (kappa = 2 sin(theta) / d, the Arc-RRT's extension) is
-    // within kappa_max, what stopped the planner is an obstacle, and a hard turn past it
-    // would take the needle away from the target, not towards it.
-    const double d = to_target.norm();
-    const double theta = std::atan2(side, heading.dot(to_target));
-    if (d > 0.0 && std::abs(theta) < 0.5 * kPi &&
-        std::abs(2.0 * std::sin(theta) / d) <= problem.kappa_max_per_mm) {
-        return std::nullopt;
-    }
     Arc arc;
     arc.start = problem.start;
     arc.kappa = side >= 0.0 ? problem.kappa_max_per_mm : -problem.kappa_max_per_mm;

@@ -19,11 +19,11 @@
 // accepts an adjustment only if it is collision-free and respects kappa_max. Otherwise it replans
 // from the tip with the Arc-based RRT. It never returns an invalid path: when neither finds one,
 // the last valid plan stays in force, marked as no longer reaching the target -- unless the
-// target is merely out of the needle's reach from the tip (a tip that has fallen behind its
-// plan). The previous plan, made for a tip the needle no longer has, is then worse than the
-// best the needle can still do: the valid arc of curvature +-kappa_max turning towards the
-// target that comes closest to it (closest_approach, reaches_target = false, the miss in the
-// message).
+// problem itself is sound (tip, target and workspace valid) and a single arc helps: the
+// previous plan, made for a tip the needle no longer has (typically one that has fallen
+// behind it, so the target is out of reach), is then worse than the best the needle can still
+// do: the valid arc of curvature +-kappa_max turning towards the target that comes closest to
+// it (closest_approach, reaches_target = false, the miss in the message).
 //
 // Stateful (it holds the plan in force): use one instance from one thread, e.g. the
 // console's planner worker.

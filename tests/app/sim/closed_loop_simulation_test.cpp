@@ -94,12 +94,16 @@ TEST(ClosedLoopSimulation, ANeedleWithNoPathLeftStopsBeforeAnObstacle) {
     wall.action = Obstacle{"wall", Polygon{{{0, 60}, {100, 60}, {100, 66}, {0, 66}}}};
     s.simulation->events.push_back(wall);
     for (FeedbackMode mode : {FeedbackMode::None, FeedbackMode::Tracking}) {
-        const SimulationResult r = run(s, mode, 1);
+        SimulationOptions o;
+        o.feedback = mode;
+        o.seed = 1;
+        o.stop_without_safe_path = true;
+        const SimulationResult r = simulateInsertion(s, o);
         EXPECT_FALSE(r.collided) << toString(mode);
         EXPECT_FALSE(r.reached);
         EXPECT_EQ(r.end_reason, "stopped: no collision-free path from the tip") << toString(mode);
         EXPECT_LT(r.insertion_depth_mm, 60.0);
-        EXPECT_GT(r.insertion_depth_mm, 40.0);  // not before the wall is near
+        EXPECT_GT(r.insertion_depth_mm, 50.0);  // not before the wall is near
     }
 }
 
