@@ -173,13 +173,11 @@ public:
             const double depth = sample.insertion_depth_mm;
 
             // (2) with the identified kappa_max: what the duty cycle in force asks of the
-            // needle, for the curvature-ratio fit (core/needle/curvature_ratio_estimator.h).
-            curvature_fit_.addCommanded(
-                depth - last_depth_,
-                effectiveCurvature(kappa_identified_, sample.dc_reference, sample.direction));
-            click_fusion_.addCommanded(
-                depth - last_depth_,
-                effectiveCurvature(kappa_identified_, sample.dc_reference, sample.direction));
+            // needle, for the curvature-ratio fit and the click-heading chord.
+            const double commanded =
+                effectiveCurvature(kappa_identified_, sample.dc_reference, sample.direction);
+            curvature_fit_.addCommanded(depth - last_depth_, commanded);
+            click_fusion_.addCommanded(depth - last_depth_, commanded);
             last_depth_ = depth;
             applyEventsUpTo(depth, sample);
             checkStalePlan(depth, sample);

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/support/command_run.h"
+
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
@@ -24,23 +26,9 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-struct CommandRun {
-    int status = -1;
-    std::string out, err;
-};
-
+using test::CommandRun;
 CommandRun run(const std::string& command, const std::vector<std::string>& args) {
-    const cli::Command* c = cli::findCommand(command);
-    if (c == nullptr) {
-        ADD_FAILURE() << "no command " << command;
-        return {};
-    }
-    std::ostringstream out, err;
-    CommandRun r;
-    r.status = c->run(args, out, err);
-    r.out = out.str();
-    r.err = err.str();
-    return r;
+    return test::runCommand(command, args);
 }
 
 std::vector<json> jsonLines(const std::string& text) {

@@ -1,0 +1,33 @@
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "app/cli/commands.h"
+
+// Runs a command-line command in-process, as main() does: its exit status, stdout, stderr.
+namespace needlesteer::test {
+
+struct CommandRun {
+    int status = -1;
+    std::string out, err;
+};
+
+inline CommandRun runCommand(const std::string& command, const std::vector<std::string>& args) {
+    const cli::Command* c = cli::findCommand(command);
+    if (c == nullptr) {
+        ADD_FAILURE() << "no command " << command;
+        return {};
+    }
+    std::ostringstream out, err;
+    CommandRun r;
+    r.status = c->run(args, out, err);
+    r.out = out.str();
+    r.err = err.str();
+    return r;
+}
+
+}  // namespace needlesteer::test
