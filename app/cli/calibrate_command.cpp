@@ -162,18 +162,8 @@ int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::o
         return usage_error(where + c.reason);
     }
 
-    vision::CameraCalibration calibration;
-    calibration.camera_id = a.value("camera").value_or("unknown");
-    calibration.image_size = image_size;
-    calibration.board = spec;
-    calibration.board_origin_mm = options.board_origin_mm;
-    calibration.image_to_plane = c.image_to_plane;
-    calibration.resolution_mm_per_px = c.resolution_mm_per_px;
-    calibration.rms_error_mm = c.rms_error_mm;
-    calibration.views_used = c.views_used;
-    calibration.px_per_mm = c.px_per_mm;
-    calibration.rectified_size_mm = c.rectified_size_mm;
-    calibration.date = vision::currentUtcDate();
+    const vision::CameraCalibration calibration = vision::calibrationFrom(
+        c, a.value("camera").value_or("unknown"), image_size, spec, options.board_origin_mm);
 
     if (c.accepted()) {
         if (const auto path = a.value("out")) {

@@ -74,6 +74,10 @@ void InsertionRecording::event(const SessionEvent& event) {
     recorder_->pushEvent(event);
 }
 
+void InsertionRecording::frame(const cv::Mat& image, double t_s, std::int64_t frame_index) {
+    recorder_->pushFrame(image, t_s, frame_index);
+}
+
 void InsertionRecording::finish(const std::string& end_reason,
                                 std::optional<double> final_error_mm) {
     if (!recorder_ || finished_) {

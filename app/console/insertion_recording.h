@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "app/console/plan_types.h"
 #include "core/control/telemetry.h"
 #include "core/scenario/scenario.h"
@@ -40,6 +42,9 @@ public:
     void telemetry(const std::vector<TelemetrySample>& batch);
     void plan(double t_s, const PlanOutcome& plan, bool is_replan, const std::string& reason);
     void event(const SessionEvent& event);
+    // A rectified camera frame at session time `t_s`; the recorder thread encodes it.
+    // `image` must not be written to afterwards (hand over a fresh Mat).
+    void frame(const cv::Mat& image, double t_s, std::int64_t frame_index);
     // Ends the session (drains, marks it complete). Idempotent.
     void finish(const std::string& end_reason, std::optional<double> final_error_mm);
 

@@ -25,6 +25,7 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     buildView();
     buildDocks();
     buildActions();
+    buildCamera();
     buildMenus();
     buildToolBars();
     connectProcedure();
@@ -50,7 +51,7 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     } else {
         log_->log(LogLevel::Info, tr("Rig configuration: %1.").arg(parts_.config_path));
     }
-    loadDefaultScenario();
+    loadDefaultScenario();  // opens the camera on the example's phantom
     restoreLayout();
     updateRunControls();
     onPhaseChanged(procedure_->phase(), tr("Mark the workspace, obstacles, entry and target, then press Plan."));
@@ -133,6 +134,7 @@ void MainWindow::connectProcedure() {
 }
 
 void MainWindow::onPhaseChanged(RunPhase phase, const QString& detail) {
+    updateCameraForPhase(phase);
     if (phase == RunPhase::Inserting && last_phase_ == RunPhase::Planned) {
         // A new insertion: fresh plots, and the tool the operator needs now.
         dc_plot_->clear();
@@ -193,6 +195,7 @@ void MainWindow::onTelemetry(const std::vector<TelemetrySample>& batch) {
 
 void MainWindow::onFrame() {
     procedure_->tick();
+    camera_->publishPrior(procedure_->trackingPrior());
     const auto& latest = procedure_->digest().latest();
     const bool live = latest && procedure_->insertionUnderway();
     if (live) {
@@ -218,6 +221,9 @@ void MainWindow::onFrame() {
     }
     panel_->setCounts(procedure_->replans(), procedure_->tipUpdates());
     panel_->setDiagnostics(view_->lastPaintMs(), probe_->latencyP99Ms());
+    if (camera_->isOpen()) {
+        panel_->setCameraRate(camera_->measuredFps(), camera_->lastProcessingMs());
+    }
 }
 
 void MainWindow::onNotice(NoticeBanner::Severity severity, const QString& key, const QString& what,

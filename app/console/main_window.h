@@ -3,9 +3,12 @@
 #include <memory>
 
 #include <QActionGroup>
+#include <QPointer>
 #include <QMainWindow>
 #include <QTimer>
 
+#include "app/console/calibration_rig.h"
+#include "app/console/camera_pipeline.h"
 #include "app/console/console_parts.h"
 #include "app/console/event_loop_probe.h"
 #include "app/console/log_panel.h"
@@ -13,6 +16,7 @@
 #include "app/console/procedure_controller.h"
 #include "app/console/procedure_panel.h"
 #include "widgets/common/scenario_document.h"
+#include "widgets/calibration/calibration_wizard.h"
 #include "widgets/plots/procedure_plots.h"
 #include "widgets/view/plane_view.h"
 
@@ -52,6 +56,10 @@ public:
     widgets::InsertionErrorPlots* errorPlots() const { return error_plots_; }
     QAction* action(const QString& name) const;  // by object name: "plan", "start", "stop"...
     QToolButton* stopButton() const { return stop_button_; }
+    CameraPipeline* camera() const { return camera_; }
+    // Tools > Calibrate camera: the wizard, non-modal to the procedure (the camera keeps
+    // running). Returns the open wizard (the same one while it is open).
+    widgets::CalibrationWizard* showCalibrationWizard();
     const RigConfig& rigConfig() const { return *parts_.config; }
 
 protected:
@@ -70,6 +78,11 @@ private:
     void onPlanChanged();
     void onTelemetry(const std::vector<TelemetrySample>& batch);
     void onFrame();
+    void buildCamera();
+    void onCameraFrame(const ProcessedFrame& frame);
+    void updateCameraForPhase(RunPhase phase);
+    void applyCalibration(const QString& file, const vision::CameraCalibration& calibration,
+                          std::optional<double> kappa_max_per_mm);
     void onNotice(NoticeBanner::Severity severity, const QString& key, const QString& what,
                   const QString& todo);
     void updateTitle();
@@ -101,6 +114,9 @@ private:
     widgets::DutyCyclePlot* dc_plot_ = nullptr;
     widgets::InsertionErrorPlots* error_plots_ = nullptr;
     EventLoopProbe* probe_ = nullptr;
+    CameraPipeline* camera_ = nullptr;
+    std::unique_ptr<ConsoleCalibrationRig> calibration_rig_;
+    QPointer<widgets::CalibrationWizard> calibration_wizard_;
     QActionGroup* tool_group_ = nullptr;
     QMenu* recent_menu_ = nullptr;
     QToolButton* stop_button_ = nullptr;

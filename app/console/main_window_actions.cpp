@@ -177,6 +177,8 @@ void MainWindow::buildMenus() {
     tools->addActions(tool_group_->actions());
     tools->addSeparator();
     tools->addAction(action(QStringLiteral("snap")));
+    tools->addSeparator();
+    tools->addAction(action(QStringLiteral("calibrate")));
 
     QMenu* view = menuBar()->addMenu(tr("&View"));
     view->addAction(action(QStringLiteral("fit")));
@@ -191,6 +193,8 @@ void MainWindow::buildMenus() {
     for (const char* name : {"plan", "start", "pause", "resume", "stop", "reset"}) {
         run->addAction(action(QString::fromLatin1(name)));
     }
+    run->addSeparator();
+    run->addAction(action(QStringLiteral("tracking")));
     QMenu* settings = menuBar()->addMenu(tr("&Settings"));
     settings->addAction(action(QStringLiteral("settings")));
     QMenu* help = menuBar()->addMenu(tr("&Help"));
@@ -210,6 +214,8 @@ void MainWindow::buildToolBars() {
     }
     run->addSeparator();
     run->addAction(action(QStringLiteral("stop")));
+    run->addSeparator();
+    run->addAction(action(QStringLiteral("tracking")));
     stop_button_ = qobject_cast<QToolButton*>(run->widgetForAction(action(QStringLiteral("stop"))));
     stop_button_->setObjectName(QString::fromLatin1(widgets::kStopButtonName));
     stop_button_->setFocusPolicy(Qt::NoFocus);
@@ -242,7 +248,7 @@ void MainWindow::updateRunControls() {
     action(QStringLiteral("toolEntry"))->setEnabled(!underway);
     action(QStringLiteral("toolTip"))->setEnabled(underway);
     view_->setEntryLocked(underway);
-    for (const char* name : {"open", "openExample", "settings"}) {
+    for (const char* name : {"open", "openExample", "settings", "calibrate"}) {
         action(QString::fromLatin1(name))->setEnabled(!underway);
     }
 }

@@ -154,6 +154,9 @@ void ProcedureController::acceptAdaptivePlan(const PlanOutcome& outcome) {
     if (!state_.insertionUnderway() || state_.phase() == RunPhase::Done) {
         return;
     }
+    if (!outcome.success || !outcome.reaches_target) {
+        trigger_.replanned(estimatedDepth(), false);  // wait before the tracker asks again
+    }
     if (!outcome.success) {
         log(LogLevel::Warning, tr("Replanning failed: %1; the last plan stays in force.")
                                    .arg(QString::fromStdString(outcome.reason)));
@@ -217,6 +220,9 @@ void ProcedureController::start() {
     }
     state_.start();
     stale_plan_ = false;
+    trigger_.reset();
+    tracked_frames_ = 0;
+    track_state_.clear();
     beginRecording();
     digest_.reset();
     measured_tip_.reset();
@@ -329,6 +335,7 @@ void ProcedureController::reset() {
     }
     endRecording("reset");
     stale_plan_ = false;
+    trigger_.reset();
     current_plan_.reset();
     earlier_plans_.clear();
     digest_.reset();
@@ -374,7 +381,8 @@ void ProcedureController::correctTip(const Configuration& tip) {
     requestAdaptiveReplan(tip, tr("tip correction"));
 }
 
-void ProcedureController::requestAdaptiveReplan(const Configuration& from, const QString& why) {
+void ProcedureController::requestAdaptiveReplan(const Configuration& from, const QString& why,
+                                                double depth_mm) {
     if (planner_ == nullptr || !current_plan_) {
         return;
     }
@@ -382,7 +390,7 @@ void ProcedureController::requestAdaptiveReplan(const Configuration& from, const
     request.kind = PlanRequest::Kind::Adaptive;
     request.scenario = planningScenario();
     request.tip = from;
-    request.depth_mm = estimatedDepth();
+    request.depth_mm = depth_mm >= 0.0 ? depth_mm : estimatedDepth();
     request.previous_path = current_plan_->path;
     request.previous_start_depth_mm = current_plan_->start_depth_mm;
     const std::uint64_t id = planner_->request(std::move(request));
@@ -435,12 +443,7 @@ void ProcedureController::checkStalePlan() {
         return;
     }
     next_stale_check_mm_ = depth + 1.0;
-    Plan plan;
-    plan.start_depth_mm = current_plan_->start_depth_mm;
-    plan.arcs = current_plan_->path;
-    if (!plan.arcs.empty()) {
-        plan.start = plan.arcs.front().start;
-    }
+    const Plan plan = planInForce();
     const Scenario& now = document_->scenario();
     const StateValidityChecker checker(now.workspace, now.obstacles, 0.0);
     if (!followingIsSafe(plan, estimatedTip(), depth, ArcMotionValidator(checker),

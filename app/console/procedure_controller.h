@@ -8,6 +8,7 @@
 
 #include <QObject>
 
+#include "app/console/camera_worker.h"
 #include "app/console/insertion_recording.h"
 #include "app/console/log_panel.h"
 #include "app/console/notice_banner.h"
@@ -16,6 +17,7 @@
 #include "app/console/rig_session.h"
 #include "app/console/run_state.h"
 #include "app/console/telemetry_digest.h"
+#include "core/planning/replan_trigger.h"
 #include "widgets/common/scenario_document.h"
 
 namespace needlesteer::console {
@@ -61,6 +63,15 @@ public:
     bool plannerAvailable() const { return planner_ != nullptr; }
     bool replanPending() const { return planner_ != nullptr && planner_->busy(); }
 
+    // Automatic tip tracking (procedure_tracking.cpp): when on, every tip the camera thread
+    // tracks during an insertion restarts the model tip, as an operator click does, and a
+    // tip that has left the plan triggers the adaptive replanning (core/planning/
+    // replan_trigger.h). When off, the tracked tip is only shown.
+    bool automaticTracking() const { return automatic_tracking_; }
+    int trackedFrames() const { return tracked_frames_; }
+    // What the insertion model predicts now, for the tracker's prior.
+    TrackingPrior trackingPrior() const;
+
     // Empty when the scenario can be planned; else why not (the strict loader's words).
     static QString scenarioProblem(const Scenario& scenario);
 
@@ -73,6 +84,10 @@ public slots:
     void reset();
     void correctTip(const needlesteer::Configuration& tip);
     void onScenarioChanged(needlesteer::widgets::ScenarioPart part);
+    void setAutomaticTracking(bool on);
+    // A frame from the camera thread: recorded during an insertion; its tracked tip feeds
+    // the procedure when automatic tracking is on.
+    void onCameraFrame(const needlesteer::console::ProcessedFrame& frame);
     // Drains the rig's telemetry; the console's frame timer calls it 30 times a second.
     void tick();
 
@@ -81,6 +96,10 @@ signals:
     void planChanged();
     void telemetryBatch(const std::vector<needlesteer::TelemetrySample>& batch);
     void tipCorrectionApplied(double t_s, const needlesteer::Configuration& tip);
+    // The tracker's tip of the latest frame (shown whether or not tracking feeds the plan),
+    // or none when the tracker does not see the needle.
+    void trackedTip(const std::optional<needlesteer::Configuration>& tip, const QString& state);
+    void automaticTrackingChanged(bool on);
     void notice(needlesteer::console::NoticeBanner::Severity severity, const QString& key,
                 const QString& what_happened, const QString& what_to_do);
     void noticeCleared(const QString& key);
@@ -91,7 +110,8 @@ signals:
 private:
     void onPlanned(const PlanOutcome& outcome);
     void acceptAdaptivePlan(const PlanOutcome& outcome);
-    void requestAdaptiveReplan(const Configuration& from, const QString& why);
+    // From the tip `from` seen at insertion depth `depth_mm` (negative: the depth now).
+    void requestAdaptiveReplan(const Configuration& from, const QString& why, double depth_mm = -1.0);
     void setPhase(const QString& detail);
     void raiseFault(const QString& what, const QString& todo);
     void beginRecording();
@@ -100,6 +120,7 @@ private:
     double sessionTime() const;
     Scenario planningScenario() const;  // the document without the simulation truth
     double estimatedDepth() const;
+    Plan planInForce() const;
     void log(LogLevel level, const QString& text) { emit logMessage(level, text); }
 
     widgets::ScenarioDocument* document_;
@@ -121,6 +142,10 @@ private:
     bool stale_plan_ = false;  // the last replan found no path: the plan in force is older
     double next_stale_check_mm_ = 0.0;
     static constexpr double kStaleLookaheadMm = 8.0;
+    bool automatic_tracking_ = false;
+    ReplanTrigger trigger_;
+    int tracked_frames_ = 0;
+    QString track_state_;
 };
 
 }  // namespace needlesteer::console

@@ -82,6 +82,13 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
     addRow(g3, QStringLiteral("work"), tr("Cycle work p99"));
     addRow(g3, QStringLiteral("gui"), tr("View render / GUI latency p99"));
     layout->addWidget(loop);
+
+    auto* camera = new QGroupBox(tr("Camera"), this);
+    auto* g4 = new QGridLayout(camera);
+    addRow(g4, QStringLiteral("camera"), tr("Source"));
+    addRow(g4, QStringLiteral("camera_rate"), tr("Rate / processing"));
+    addRow(g4, QStringLiteral("tracking"), tr("Tip tracking"));
+    layout->addWidget(camera);
     layout->addStretch(1);
 
     setPhase(RunPhase::Editing, QString());
@@ -163,6 +170,19 @@ void ProcedurePanel::setPlanSummary(const QString& summary) {
 void ProcedurePanel::setDiagnostics(double render_ms, double gui_latency_p99_ms) {
     findChild<QLabel*>(QStringLiteral("gui"))
         ->setText(tr("%1 / %2 ms").arg(number(render_ms, 1), number(gui_latency_p99_ms, 1)));
+}
+
+void ProcedurePanel::setCamera(const QString& source) {
+    findChild<QLabel*>(QStringLiteral("camera"))->setText(source);
+}
+
+void ProcedurePanel::setCameraRate(double fps, double processing_ms) {
+    findChild<QLabel*>(QStringLiteral("camera_rate"))
+        ->setText(tr("%1 fps / %2 ms").arg(number(fps, 1), number(processing_ms, 1)));
+}
+
+void ProcedurePanel::setTracking(const QString& state) {
+    findChild<QLabel*>(QStringLiteral("tracking"))->setText(state);
 }
 
 void ProcedurePanel::clearTelemetry() {

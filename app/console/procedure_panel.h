@@ -30,6 +30,11 @@ public:
     void setPlanSummary(const QString& summary);
     void setDiagnostics(double render_ms, double gui_latency_p99_ms);
     void clearTelemetry();
+    // The camera: which source and calibration, its measured rate and the time to rectify
+    // and track a frame, and what the tracker is doing.
+    void setCamera(const QString& source);
+    void setCameraRate(double fps, double processing_ms);
+    void setTracking(const QString& state);
 
     // The text shown for a value (tests read what the operator reads).
     QString valueText(const QString& name) const;

@@ -111,6 +111,13 @@ void SimulatedRigSession::afterCycle() noexcept {
     snapshot.depth_mm = truth.depth_mm;
     snapshot.inserted = truth.inserted;
     feed_->truth.publish(snapshot);
+    const TelemetrySample& sample = cycle_.lastSample();
+    ControllerReport report;
+    report.depth_mm = cycle_.depthMm();
+    report.dc_reference = sample.dc_reference;
+    report.direction = sample.direction;
+    report.inserting = true;
+    feed_->controller.publish(report);
     // The polyline grows by a point every 0.25 mm; send what is new (or where it was
     // pulled back to).
     const auto& polyline = rig_.needlePolyline();

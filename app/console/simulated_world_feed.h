@@ -22,6 +22,16 @@ struct TruthSnapshot {
     bool inserted = false;
 };
 
+// What the control loop itself knows after each cycle (the robot's measured insertion depth
+// and the duty cycle in force): the tracker's prior at the instant a frame is captured,
+// free of the GUI's delay. Not truth: a real controller reports the same.
+struct ControllerReport {
+    double depth_mm = 0.0;
+    double dc_reference = 0.0;
+    int direction = 1;
+    bool inserting = false;
+};
+
 // Polyline point `index` (plane mm); a point with an index below the last one means the
 // needle was pulled back and the polyline ends there.
 struct NeedlePoint {
@@ -31,6 +41,7 @@ struct NeedlePoint {
 
 struct SimulatedWorldFeed {
     LatestValue<TruthSnapshot> truth;
+    LatestValue<ControllerReport> controller;
     SpscChannel<NeedlePoint, 8192> needle;  // consumer: the camera thread
     std::atomic<std::uint64_t> cycles{0};   // control cycles run so far
 

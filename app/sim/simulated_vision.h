@@ -59,7 +59,7 @@ private:
     double px_per_mm_ = 0.0;
     double kappa_max_per_mm_ = 0.0;
     double last_depth_mm_ = 0.0;
-    std::int64_t frame_index_ = 0;
+    std::int64_t frame_index_ = 1;  // frame 0 is the calibration view of the chessboard
     double rms_mm_ = 0.0;
 };
 

@@ -23,4 +23,22 @@ std::string currentUtcDate() {
     return text;
 }
 
+CameraCalibration calibrationFrom(const PlaneCalibration& fit, const std::string& camera_id,
+                                  cv::Size image_size, const ChessboardSpec& board,
+                                  const Eigen::Vector2d& board_origin_mm) {
+    CameraCalibration calibration;
+    calibration.camera_id = camera_id;
+    calibration.image_size = image_size;
+    calibration.board = board;
+    calibration.board_origin_mm = board_origin_mm;
+    calibration.image_to_plane = fit.image_to_plane;
+    calibration.resolution_mm_per_px = fit.resolution_mm_per_px;
+    calibration.rms_error_mm = fit.rms_error_mm;
+    calibration.views_used = fit.views_used;
+    calibration.px_per_mm = fit.px_per_mm;
+    calibration.rectified_size_mm = fit.rectified_size_mm;
+    calibration.date = currentUtcDate();
+    return calibration;
+}
+
 }  // namespace needlesteer::vision

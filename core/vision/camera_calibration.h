@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 
 #include "core/vision/chessboard.h"
+#include "core/vision/plane_calibration.h"
 #include "core/vision/plane_rectification.h"
 
 // What a calibration file (`needlesteer.calibration/1`, docs/vision.md) holds: the camera it
@@ -45,6 +46,12 @@ struct CameraCalibration {
 // Why `calibration` cannot be used with a camera whose frames are `frame_size`; empty when
 // it can. A homography is only valid for the image size it was measured at.
 std::string imageSizeMismatch(const CameraCalibration& calibration, cv::Size frame_size);
+
+// The calibration file's content for an accepted chessboard fit of `camera_id`'s frames of
+// `image_size`, dated now.
+CameraCalibration calibrationFrom(const PlaneCalibration& fit, const std::string& camera_id,
+                                  cv::Size image_size, const ChessboardSpec& board,
+                                  const Eigen::Vector2d& board_origin_mm);
 
 // The current UTC time as ISO 8601 ("2024-05-01T12:00:00Z"): the calibration's date.
 std::string currentUtcDate();

@@ -6,7 +6,10 @@
 
 // Core value types that travel in Qt signals (queued across threads or watched by
 // QSignalSpy). core/ has no Qt, so the declarations live here.
+#include <optional>
+
 Q_DECLARE_METATYPE(needlesteer::Configuration)
+Q_DECLARE_METATYPE(std::optional<needlesteer::Configuration>)
 
 namespace needlesteer::widgets {
 

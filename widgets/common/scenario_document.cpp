@@ -225,4 +225,17 @@ bool ScenarioDocument::setSafetyMargin(double margin_mm) {
                 -1);
 }
 
+bool ScenarioDocument::setNeedleCurvature(double kappa_max_per_mm) {
+    if (!std::isfinite(kappa_max_per_mm) || kappa_max_per_mm <= 0.0) {
+        return refuse(tr("Needle curvature not changed: kappa_max must be a positive number of 1/mm."));
+    }
+    if (kappa_max_per_mm == scenario_.needle.kappa_max_per_mm) {
+        return true;
+    }
+    Scenario after = scenario_;
+    after.needle.kappa_max_per_mm = kappa_max_per_mm;
+    return push(after, ScenarioPart::Needle,
+                tr("Set the needle's natural curvature to %1 1/mm").arg(kappa_max_per_mm, 0, 'g', 4), -1);
+}
+
 }  // namespace needlesteer::widgets

@@ -10,7 +10,7 @@ namespace needlesteer::widgets {
 
 // Which part of the scenario an edit touched, so views repaint and the console replans
 // only what depends on it.
-enum class ScenarioPart { Workspace, Obstacles, Entry, Target, Margin, Whole };
+enum class ScenarioPart { Workspace, Obstacles, Entry, Target, Margin, Needle, Whole };
 
 // The scenario being edited in the console: the operator's workspace, obstacles, entry and
 // target of the seed's initialisation step (section VI-A). Every edit goes through an
@@ -47,6 +47,8 @@ public:
     bool setEntry(const Configuration& entry, const QString& what, int merge_key = -1);
     bool setTarget(const Target& target, const QString& what, int merge_key = -1);
     bool setSafetyMargin(double margin_mm);
+    // The identified natural curvature kappa_max (the calibration wizard's result).
+    bool setNeedleCurvature(double kappa_max_per_mm);
 
     QString lastError() const { return last_error_; }
     int obstacleIndex(const std::string& id) const;  // -1 when absent

@@ -1,0 +1,152 @@
+// MainWindow's camera: the camera thread's rectified frames as the central view, the tracked
+// tip on it, and the automatic tracking switch.
+#include <QAction>
+#include <QImage>
+#include <QStatusBar>
+
+#include "app/console/main_window.h"
+
+namespace needlesteer::console {
+
+namespace {
+
+// A deep copy: the view keeps its image while the camera thread goes on.
+QImage toQImage(const cv::Mat& bgr) {
+    if (bgr.type() == CV_8UC1) {
+        return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<int>(bgr.step),
+                      QImage::Format_Grayscale8)
+            .copy();
+    }
+    return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<int>(bgr.step), QImage::Format_BGR888)
+        .copy();
+}
+
+}  // namespace
+
+void MainWindow::buildCamera() {
+    camera_ = new CameraPipeline(parts_.config->camera, parts_.world, this);
+    panel_->setCamera(tr("opening…"));
+    panel_->setTracking(tr("off"));
+    connect(camera_, &CameraPipeline::opened, this, [this](const QString& description) {
+        const auto& c = *camera_->calibration();
+        const QString text = tr("%1, %2×%3, %4 px/mm (RMS %5 mm)")
+                                 .arg(description)
+                                 .arg(c.image_size.width)
+                                 .arg(c.image_size.height)
+                                 .arg(c.px_per_mm, 0, 'f', 1)
+                                 .arg(c.rms_error_mm, 0, 'f', 2);
+        panel_->setCamera(text);
+        log_->log(LogLevel::Info, tr("Camera %1.").arg(text));
+        if (banner_->currentKey() == QLatin1String("camera")) {
+            banner_->dismiss();
+        }
+    });
+    connect(
+        camera_, &CameraPipeline::failed, this, [this](const QString& what, const QString& todo) {
+            panel_->setCamera(tr("not available"));
+            log_->log(LogLevel::Warning, what);
+            banner_->show(NoticeBanner::Severity::Warning, QStringLiteral("camera"), what, todo);
+        });
+    connect(camera_, &CameraPipeline::frameReady, this, &MainWindow::onCameraFrame);
+    connect(procedure_, &ProcedureController::trackedTip, this,
+            [this](const std::optional<Configuration>& tip, const QString& state) {
+                panel_->setTracking(
+                    procedure_->automaticTracking() ? state : tr("%1 (shown only)").arg(state));
+                if (tip) {
+                    view_->setMeasuredTip(tip, true);
+                }
+            });
+    connect(&document_, &widgets::ScenarioDocument::changed, this,
+            [this](widgets::ScenarioPart part) {
+                // A new scenario is a new phantom on the bench: the simulated camera films it.
+                if (part == widgets::ScenarioPart::Whole) {
+                    camera_->open(document_.scenario());
+                }
+            });
+
+    auto* calibrate =
+        makeAction(QStringLiteral("calibrate"), tr("&Calibrate camera…"), QKeySequence(),
+                   tr("Chessboard rectification, resolution and the needle's natural "
+                      "curvature"));
+    connect(calibrate, &QAction::triggered, this, [this] { showCalibrationWizard(); });
+
+    auto* tracking = makeAction(QStringLiteral("tracking"), tr("Automatic tip tracking"),
+                                QKeySequence(tr("Ctrl+T")),
+                                tr("Let the camera find the tip and adapt the plan, instead of "
+                                   "clicking it"));
+    tracking->setIconText(tr("Auto-track"));
+    tracking->setCheckable(true);
+    tracking->setChecked(parts_.config->camera.tip_tracking == TipTracking::Automatic);
+    procedure_->setAutomaticTracking(tracking->isChecked());
+    connect(tracking, &QAction::toggled, procedure_, &ProcedureController::setAutomaticTracking);
+    connect(procedure_, &ProcedureController::automaticTrackingChanged, this,
+            [this, tracking](bool on) {
+                tracking->setChecked(on);
+                panel_->setTracking(on ? tr("on") : tr("off"));
+            });
+}
+
+widgets::CalibrationWizard* MainWindow::showCalibrationWizard() {
+    if (calibration_wizard_) {
+        calibration_wizard_->raise();
+        calibration_wizard_->activateWindow();
+        return calibration_wizard_;
+    }
+    calibration_rig_ =
+        std::make_unique<ConsoleCalibrationRig>(*camera_, *parts_.config, document_.scenario());
+    const QString default_file = QString::fromStdString(
+        parts_.config->camera.calibration_file.empty()
+            ? (InsertionRecording::defaultFolder().parent_path() / "calibration.json").string()
+            : parts_.config->camera.calibration_file);
+    auto* wizard = new widgets::CalibrationWizard(*calibration_rig_, default_file, this);
+    wizard->setAttribute(Qt::WA_DeleteOnClose);
+    connect(camera_, &CameraPipeline::rawFrameReady, wizard,
+            &widgets::CalibrationWizard::setLiveFrame);
+    connect(wizard, &widgets::CalibrationWizard::calibrationSaved, this,
+            &MainWindow::applyCalibration);
+    calibration_wizard_ = wizard;
+    wizard->show();
+    return wizard;
+}
+
+void MainWindow::applyCalibration(const QString& file, const vision::CameraCalibration& calibration,
+                                  std::optional<double> kappa_max_per_mm) {
+    camera_->useCalibration(calibration);
+    log_->log(LogLevel::Info, tr("Calibration saved to %1 and in force: RMS %2 mm, %3 px/mm.")
+                                  .arg(file)
+                                  .arg(calibration.rms_error_mm, 0, 'f', 3)
+                                  .arg(calibration.px_per_mm, 0, 'f', 1));
+    if (parts_.config->camera.source == CameraSource::Simulated) {
+        // The simulated camera is aimed at each scenario's workspace anew: opening another
+        // scenario re-aims and recalibrates it, so the file is not made the configured one.
+        log_->log(LogLevel::Info, tr("Simulated camera: this calibration holds until another "
+                                     "scenario is opened."));
+    } else {
+        parts_.config->camera.calibration_file = file.toStdString();
+    }
+    if (kappa_max_per_mm && document_.setNeedleCurvature(*kappa_max_per_mm)) {
+        log_->log(LogLevel::Info, tr("The scenario's natural curvature is now %1 1/mm (identified; "
+                                     "Undo restores the previous value).")
+                                      .arg(*kappa_max_per_mm, 0, 'g', 4));
+    }
+}
+
+void MainWindow::onCameraFrame(const ProcessedFrame& frame) {
+    if (!frame.rectified.empty()) {
+        view_->setCameraFrame(toQImage(frame.rectified), frame.px_per_mm);
+    }
+    procedure_->onCameraFrame(frame);
+}
+
+// Phase changes the camera thread must know: a new insertion restarts the tracker at the
+// entry; at the end it stops tracking.
+void MainWindow::updateCameraForPhase(RunPhase phase) {
+    if (phase == RunPhase::Inserting && last_phase_ == RunPhase::Planned) {
+        camera_->beginInsertion(document_.scenario().entry,
+                                document_.scenario().needle.kappa_max_per_mm);
+    } else if (!procedure_->insertionUnderway() && last_phase_ != phase) {
+        camera_->endInsertion();
+    }
+}
+
+}  // namespace needlesteer::console

@@ -1,0 +1,104 @@
+// Automatic tip tracking in the procedure (the seed's stated future work, section IV-B): the
+// camera thread's tracked tip takes the place of the operator's click.
+#include "app/console/procedure_controller.h"
+
+#include "core/session/event_payloads.h"
+
+namespace needlesteer::console {
+
+using Severity = NoticeBanner::Severity;
+
+Plan ProcedureController::planInForce() const {
+    Plan plan;
+    if (!current_plan_) {
+        return plan;
+    }
+    plan.start_depth_mm = current_plan_->start_depth_mm;
+    plan.arcs = current_plan_->path;
+    if (!plan.arcs.empty()) {
+        plan.start = plan.arcs.front().start;
+    }
+    return plan;
+}
+
+TrackingPrior ProcedureController::trackingPrior() const {
+    TrackingPrior prior;
+    const auto& latest = digest_.latest();
+    prior.inserting = state_.insertionUnderway() && latest.has_value();
+    if (latest) {
+        prior.depth_mm = latest->insertion_depth_mm;
+        // (2): the mean curvature the duty cycle in force aims at, signed by the bevel side.
+        prior.curvature_per_mm = document_->scenario().needle.kappa_max_per_mm *
+                                 (1.0 - latest->dc_reference) * latest->direction;
+    }
+    return prior;
+}
+
+void ProcedureController::setAutomaticTracking(bool on) {
+    if (on == automatic_tracking_) {
+        return;
+    }
+    automatic_tracking_ = on;
+    trigger_.reset();
+    log(LogLevel::Info, on ? tr("Automatic tip tracking on: the tracked tip adapts the plan.")
+                           : tr("Automatic tip tracking off: correct the tip by clicking (K)."));
+    if (recording_) {
+        recording_->event(
+            logEvent(sessionTime(), "info",
+                     on ? "automatic tip tracking on" : "automatic tip tracking off"));
+    }
+    if (!on) {
+        emit noticeCleared(QStringLiteral("tracking-lost"));
+    }
+    emit automaticTrackingChanged(on);
+}
+
+void ProcedureController::onCameraFrame(const ProcessedFrame& frame) {
+    const bool underway = state_.insertionUnderway();
+    if (recording_ && underway && !frame.rectified.empty()) {
+        recording_->frame(frame.rectified, sessionTime(), frame.index);
+    }
+    if (!frame.tracked || !underway) {
+        return;
+    }
+    emit trackedTip(frame.tip_found ? std::optional<Configuration>(frame.tip) : std::nullopt,
+                    frame.track_state);
+    if (frame.track_state != track_state_) {
+        const bool lost = frame.track_state == QLatin1String("lost");
+        if (lost && automatic_tracking_) {
+            log(LogLevel::Warning, tr("Tracking lost the needle (%1).").arg(frame.reason));
+            emit notice(Severity::Warning, QStringLiteral("tracking-lost"),
+                        tr("Automatic tracking has lost the needle: %1.").arg(frame.reason),
+                        tr("The insertion continues on the model. Click the tip (K) if you see "
+                           "it; tracking resumes by itself when it finds the needle."));
+        } else if (frame.track_state == QLatin1String("tracking")) {
+            emit noticeCleared(QStringLiteral("tracking-lost"));
+        }
+        track_state_ = frame.track_state;
+    }
+    if (!frame.tip_found || !automatic_tracking_ || state_.phase() != RunPhase::Inserting) {
+        return;
+    }
+    // The tip was seen at the frame's depth; the model tip carries it forward to now.
+    const double depth = frame.depth_mm > 0.0 ? frame.depth_mm : estimatedDepth();
+    measured_tip_ = frame.tip;
+    ++tip_updates_;
+    ++tracked_frames_;
+    if (rig_) {
+        rig_->correctTip(frame.tip, depth);
+    }
+    if (recording_) {
+        recording_->event(tipUpdateEvent(sessionTime(), frame.tip, "tracking"));
+    }
+    // Every frame restarts the model tip; only a tip that has left the plan replans.
+    if (!current_plan_ || replanPending()) {
+        return;
+    }
+    if (trigger_.shouldReplan(frame.tip, depth, planInForce())) {
+        trigger_.replanned(depth, true);
+        emit tipCorrectionApplied(sessionTime(), frame.tip);
+        requestAdaptiveReplan(frame.tip, tr("a tracked tip off the plan"), depth);
+    }
+}
+
+}  // namespace needlesteer::console

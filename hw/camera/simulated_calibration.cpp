@@ -1,0 +1,73 @@
+#include "hw/camera/simulated_calibration.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "core/vision/chessboard.h"
+#include "core/vision/plane_calibration.h"
+
+namespace needlesteer::camera {
+
+namespace {
+
+void boundingBox(const Workspace& workspace, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
+    lo = workspace.polygon.vertices.front();
+    hi = lo;
+    for (const auto& v : workspace.polygon.vertices) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+    }
+}
+
+}  // namespace
+
+SimulatedCameraConfig simulatedCameraFor(const Scenario& scenario, std::uint64_t seed, double fps) {
+    SimulatedCameraConfig config;
+    if (!scenario.workspace.polygon.vertices.empty()) {
+        Eigen::Vector2d lo, hi;
+        boundingBox(scenario.workspace, lo, hi);
+        config.camera.look_at_mm = 0.5 * (lo + hi);
+    }
+    config.fps = fps;
+    config.seed = seed;
+    return config;
+}
+
+Eigen::Vector2d rectifiedAreaFor(const Workspace& workspace, double margin_mm) {
+    if (workspace.polygon.vertices.empty()) {
+        return {0.0, 0.0};
+    }
+    Eigen::Vector2d lo, hi;
+    boundingBox(workspace, lo, hi);
+    return hi + Eigen::Vector2d::Constant(margin_mm);
+}
+
+vision::CameraCalibration calibrateSimulatedCamera(SimulatedCamera& camera,
+                                                   const PhantomScene& phantom,
+                                                   const SimulatedCalibrationRequest& request) {
+    PhantomScene board_scene = phantom;
+    board_scene.needle_mm.clear();
+    board_scene.show_chessboard = true;
+    board_scene.chessboard = request.board;
+    const vision::CameraFrame frame = camera.render(board_scene, 0.0, 0);
+    camera.setScene(phantom);  // the board is taken away again once filmed
+    const vision::ChessboardDetection detection =
+        vision::detectChessboard(frame.image, request.board.spec);
+    if (!detection.found) {
+        throw std::runtime_error("simulated camera calibration: chessboard not found: " +
+                                 detection.reason);
+    }
+    vision::PlaneCalibrationOptions options;
+    options.board_origin_mm = request.board.origin_mm;
+    options.rectified_size_mm = request.rectified_size_mm;
+    options.px_per_mm = request.px_per_mm;
+    const vision::PlaneCalibration fit = vision::calibratePlane(
+        {detection.corners}, request.board.spec, frame.image.size(), options);
+    if (!fit.accepted()) {
+        throw std::runtime_error("simulated camera calibration refused: " + fit.reason);
+    }
+    return vision::calibrationFrom(fit, camera.id(), frame.image.size(), request.board.spec,
+                                   request.board.origin_mm);
+}
+
+}  // namespace needlesteer::camera

@@ -1,0 +1,182 @@
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <QAbstractButton>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTest>
+
+#include "app/console/main_window.h"
+#include "core/vision/calibration_file.h"
+#include "widgets/calibration/board_page.h"
+#include "widgets/calibration/curvature_page.h"
+#include "widgets/calibration/rectification_page.h"
+#include "widgets/calibration/save_page.h"
+
+// The calibration wizard walked end to end on the simulated rig, as an operator would: show
+// the chessboard, capture a view, check the rectification, run five pure insertions for the
+// natural curvature, save. The result is a valid calibration file, put in force at once.
+// The paper's example tissue curves with kappa = 0.0035 1/mm (the scenario says 0.004:
+// identified before, and 12% off).
+namespace needlesteer::console {
+namespace {
+
+class CalibrationWizardTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        QStandardPaths::setTestModeEnabled(true);
+        window = std::make_unique<MainWindow>(composeConsole(RigConfig{}, QString()));
+        window->resize(1400, 900);
+        window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+        QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
+        file = std::filesystem::temp_directory_path() /
+               ("needlesteer-calibration-" + std::to_string(QCoreApplication::applicationPid()) +
+                ".json");
+        std::filesystem::remove(file);
+    }
+    void TearDown() override {
+        window->document()->markSaved(QString());
+        window.reset();
+        std::filesystem::remove(file);
+    }
+    QAbstractButton* next(widgets::CalibrationWizard* w) const {
+        return w->button(QWizard::NextButton);
+    }
+    // Captures until a view is taken (the board shows from the next frames on).
+    static bool captureUntilFound(widgets::BoardPage* board) {
+        for (int attempt = 0; attempt < 20; ++attempt) {
+            if (capture(board)) {
+                return true;
+            }
+            QTest::qWait(100);
+        }
+        return false;
+    }
+    // With NEEDLESTEER_SCREENSHOT_DIR set, the wizard's pages are saved there as pictures.
+    static void picture(QWidget* w, const char* name) {
+        if (const char* dir = std::getenv("NEEDLESTEER_SCREENSHOT_DIR")) {
+            w->grab().save(QString::fromLocal8Bit(dir) + QLatin1Char('/') + QLatin1String(name));
+        }
+    }
+    // Ticks "Show the chessboard" as the operator does.
+    static void showBoard(widgets::CalibrationWizard* wizard) {
+        auto* box =
+            wizard->boardPage()->findChild<QAbstractButton*>(QStringLiteral("showChessboard"));
+        ASSERT_TRUE(box->isVisible());
+        // On the indicator: a check box only takes clicks on its box and label.
+        QTest::mouseClick(box, Qt::LeftButton, Qt::NoModifier, QPoint(8, box->height() / 2));
+        ASSERT_TRUE(box->isChecked());
+    }
+    // Presses Capture and waits for the search's answer.
+    static bool capture(widgets::BoardPage* board) {
+        QSignalSpy finished(board, &widgets::BoardPage::captureFinished);
+        if (!board->captureView()) {
+            return false;
+        }
+        if (!finished.wait(20000)) {
+            return false;
+        }
+        return finished.at(0).at(0).toBool();
+    }
+
+    std::unique_ptr<MainWindow> window;
+    std::filesystem::path file;
+};
+
+TEST_F(CalibrationWizardTest, WalksFromTheChessboardToASavedCalibrationInForce) {
+    window->action("calibrate")->trigger();
+    widgets::CalibrationWizard* wizard = window->showCalibrationWizard();  // the one open
+    ASSERT_NE(wizard, nullptr);
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(wizard));
+    widgets::BoardPage* board = wizard->boardPage();
+    EXPECT_FALSE(next(wizard)->isEnabled());  // no view yet
+
+    // Without the board in view a capture is refused, with the detector's reason.
+    QTRY_VERIFY_WITH_TIMEOUT(!wizard->latestFrame().empty(), 5000);
+    EXPECT_FALSE(capture(board));
+    EXPECT_NE(board->lastMessage().indexOf(QStringLiteral("not captured")), -1)
+        << board->lastMessage().toStdString();
+    EXPECT_FALSE(next(wizard)->isEnabled());
+
+    showBoard(wizard);
+    // The next frames show it; capture as soon as one does.
+    ASSERT_TRUE(captureUntilFound(board)) << board->lastMessage().toStdString();
+    EXPECT_EQ(board->viewCount(), 1);
+    picture(wizard, "calibration-wizard-board.png");
+    ASSERT_TRUE(next(wizard)->isEnabled());
+    QTest::mouseClick(next(wizard), Qt::LeftButton);
+
+    ASSERT_EQ(wizard->currentId(), widgets::CalibrationWizard::kRectificationPage);
+    ASSERT_TRUE(wizard->draft().calibration.has_value())
+        << wizard->rectificationPage()->resultText().toStdString();
+    const double rms = wizard->draft().fit.rms_error_mm;
+    std::printf("rectification RMS %.3f mm, resolution %.4f mm/px\n", rms,
+                wizard->draft().fit.resolution_mm_per_px);
+    EXPECT_GT(rms, 0.0);
+    EXPECT_LT(rms, 0.2);  // issue 5: under 0.2 mm
+    picture(wizard, "calibration-wizard-rectification.png");
+    QTest::mouseClick(next(wizard), Qt::LeftButton);
+
+    ASSERT_EQ(wizard->currentId(), widgets::CalibrationWizard::kCurvaturePage);
+    widgets::CurvaturePage* curvature = wizard->curvaturePage();
+    QTest::mouseClick(curvature->findChild<QAbstractButton*>(QStringLiteral("runInsertions")),
+                      Qt::LeftButton);
+    EXPECT_TRUE(curvature->running());
+    EXPECT_FALSE(next(wizard)->isEnabled());  // not while the insertions run
+    QTRY_VERIFY_WITH_TIMEOUT(!curvature->running(), 120000);
+    ASSERT_TRUE(wizard->draft().curvature.has_value()) << curvature->resultText().toStdString();
+    const double kappa = wizard->draft().curvature->kappa_max_per_mm;
+    std::printf("identified kappa_max %.5f 1/mm (truth 0.0035): %s\n", kappa,
+                curvature->resultText().toUtf8().constData());
+    EXPECT_NEAR(kappa, 0.0035, 0.03 * 0.0035);  // issue 5: within 3%
+    EXPECT_EQ(wizard->draft().curvature->used, 5);
+    picture(wizard, "calibration-wizard-curvature.png");
+    QTest::mouseClick(next(wizard), Qt::LeftButton);
+
+    ASSERT_EQ(wizard->currentId(), widgets::CalibrationWizard::kSavePage);
+    wizard->savePage()->setFile(QString::fromStdString(file.string()));
+    QTest::mouseClick(wizard->button(QWizard::FinishButton), Qt::LeftButton);
+    ASSERT_TRUE(std::filesystem::exists(file)) << wizard->savePage()->errorText().toStdString();
+
+    // A valid file: it loads, with the views' numbers and the identified curvature.
+    const vision::CameraCalibration saved = vision::loadCalibration(file.string());
+    EXPECT_EQ(saved.camera_id, "sim");
+    EXPECT_EQ(saved.image_size.width, 1280);
+    EXPECT_EQ(saved.image_size.height, 720);
+    EXPECT_DOUBLE_EQ(saved.rms_error_mm, rms);
+    ASSERT_TRUE(saved.curvature.has_value());
+    EXPECT_DOUBLE_EQ(saved.curvature->kappa_max_per_mm, kappa);
+    EXPECT_EQ(saved.curvature->insertions, 5);
+    // In force: the camera rectifies with it, the scenario plans with the identified kappa.
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window->camera()->calibration() && window->camera()->calibration()->rms_error_mm == rms,
+        5000);
+    EXPECT_DOUBLE_EQ(window->document()->scenario().needle.kappa_max_per_mm, kappa);
+    window->document()->undoStack()->undo();  // and the operator can take it back
+    EXPECT_DOUBLE_EQ(window->document()->scenario().needle.kappa_max_per_mm, 0.004);
+}
+
+TEST_F(CalibrationWizardTest, AnUnwritableFileKeepsTheWizardOpenWithTheReason) {
+    widgets::CalibrationWizard* wizard = window->showCalibrationWizard();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(wizard));
+    showBoard(wizard);
+    ASSERT_TRUE(captureUntilFound(wizard->boardPage()));
+    QTest::mouseClick(next(wizard), Qt::LeftButton);
+    QTest::mouseClick(next(wizard), Qt::LeftButton);  // rectification accepted
+    QTest::mouseClick(next(wizard), Qt::LeftButton);  // curvature skipped
+    ASSERT_EQ(wizard->currentId(), widgets::CalibrationWizard::kSavePage);
+    wizard->savePage()->setFile(QStringLiteral("/proc/needlesteer/calibration.json"));
+    QTest::mouseClick(wizard->button(QWizard::FinishButton), Qt::LeftButton);
+    EXPECT_TRUE(wizard->isVisible());
+    EXPECT_NE(wizard->savePage()->errorText().indexOf(QStringLiteral("Not saved")), -1)
+        << wizard->savePage()->errorText().toStdString();
+    EXPECT_DOUBLE_EQ(window->document()->scenario().needle.kappa_max_per_mm, 0.004);  // unchanged
+    wizard->reject();
+}
+
+}  // namespace
+}  // namespace needlesteer::console

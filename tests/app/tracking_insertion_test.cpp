@@ -1,0 +1,162 @@
+#include <cstdio>
+#include <filesystem>
+
+#include <gtest/gtest.h>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTest>
+
+#include "app/console/main_window.h"
+#include "app/console/simulated_rig_session.h"
+#include "core/session/session_files.h"
+#include "core/session/session_reader.h"
+#include "widgets/common/core_metatypes.h"
+
+// The console's camera pipeline on the simulated rig: the simulated webcam films the phantom
+// and the needle as it really is, the camera thread rectifies and tracks, and with automatic
+// tracking on the tracked tip adapts the plan as an operator click would. The paper's
+// example (tissue 12% less curved than identified, entry 2 degrees off) misses by about
+// 6 mm open loop (docs/results.md); tracking must bring it to the target.
+namespace needlesteer::console {
+namespace {
+
+class TrackingInsertionTest : public ::testing::Test {
+  protected:
+    void open(bool automatic) {
+        QStandardPaths::setTestModeEnabled(true);
+        RigConfig config;
+        // The paper's duty cycling (360 deg/s, 1 mm per cycle) in simulated time x10; the
+        // camera films at 30 fps of the wall clock, so a frame every 1/3 s of insertion.
+        config.robot.simulation_speed = 10.0;
+        config.camera.tip_tracking = automatic ? TipTracking::Automatic : TipTracking::Manual;
+        window = std::make_unique<MainWindow>(composeConsole(config, QString()));
+        window->resize(1400, 900);
+        window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+        sessions =
+            std::filesystem::temp_directory_path() /
+            ("needlesteer-tracking-test-" + std::to_string(QCoreApplication::applicationPid()));
+        std::filesystem::remove_all(sessions);
+        window->procedure()->setSessionFolder(sessions);
+        QObject::connect(window->procedure(), &ProcedureController::logMessage, window.get(),
+                         [](LogLevel, const QString& text) {
+                             std::fprintf(stderr, "LOG %s\n", text.toUtf8().constData());
+                         });
+    }
+    void TearDown() override {
+        if (window) {
+            window->procedure()->stop();
+            window->document()->markSaved(QString());
+            window.reset();
+        }
+        std::filesystem::remove_all(sessions);
+    }
+    SimulatedRigSession* rig() const {
+        return dynamic_cast<SimulatedRigSession*>(window->procedure()->rig());
+    }
+    void insertToTheEnd() {
+        QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
+        window->action("plan")->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
+        window->action("start")->trigger();
+        ASSERT_EQ(window->procedure()->phase(), RunPhase::Inserting)
+            << window->noticeBanner()->text().toStdString();
+        QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Done ||
+                                     window->procedure()->phase() == RunPhase::Faulted,
+                                 180000);
+        ASSERT_EQ(window->procedure()->phase(), RunPhase::Done)
+            << window->noticeBanner()->text().toStdString();
+    }
+    double finalErrorOnTheImage() const {
+        const Configuration tip = *rig()->observedTip();
+        return (tip.position - window->document()->scenario().target.position).norm();
+    }
+
+    std::unique_ptr<MainWindow> window;
+    std::filesystem::path sessions;
+};
+
+TEST_F(TrackingInsertionTest, TheCameraShowsTheRectifiedPhantom) {
+    open(false);
+    QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
+    QTRY_VERIFY_WITH_TIMEOUT(window->planeView()->hasCameraFrame(), 5000);
+    const auto& calibration = *window->camera()->calibration();
+    // Calibrated from the chessboard, not the renderer's truth: a real but small error.
+    EXPECT_GT(calibration.rms_error_mm, 0.0);
+    EXPECT_LT(calibration.rms_error_mm, 0.2);
+    EXPECT_EQ(calibration.image_size.width, 1280);
+    EXPECT_EQ(calibration.image_size.height, 720);
+    // Frames keep coming at the camera's rate.
+    const auto before = window->camera()->framesReceived();
+    QTest::qWait(1000);
+    EXPECT_GE(window->camera()->framesReceived() - before, 15u);
+    EXPECT_NE(window->procedurePanel()
+                  ->valueText(QStringLiteral("camera"))
+                  .indexOf(QStringLiteral("sim")),
+              -1);
+}
+
+TEST_F(TrackingInsertionTest, AutomaticTrackingBringsTheNeedleToTheTarget) {
+    open(true);
+    QSignalSpy saved(window->procedure(), &ProcedureController::sessionSaved);
+    ASSERT_TRUE(window->action("tracking")->isChecked());
+    insertToTheEnd();
+    const double error = finalErrorOnTheImage();
+    std::printf("tracking: final error %.2f mm, %d tracked frames, %d replans\n", error,
+                window->procedure()->trackedFrames(), window->procedure()->replans());
+    RecordProperty("final_error_mm", std::to_string(error));
+    EXPECT_GT(window->procedure()->trackedFrames(), 100);
+    EXPECT_GE(window->procedure()->replans(), 1);
+    EXPECT_LT(error, 2.0);  // open loop: about 6 mm
+
+    // The session holds the camera frames and the tracked tips.
+    QTRY_COMPARE_WITH_TIMEOUT(saved.count(), 1, 20000);
+    const auto files = listSessionFiles(sessions);
+    ASSERT_EQ(files.size(), 1U);
+    SessionReader session(files.front());
+    EXPECT_GT(session.frameCount(), 100u);
+    const SessionSummary summary = session.summary();
+    EXPECT_EQ(summary.telemetry_dropped, 0u);
+    EXPECT_EQ(summary.events_dropped, 0u);
+    // Frames may be dropped when the machine is overloaded (the recorder never makes the
+    // camera wait); they are counted, never silently lost. On an idle machine: none.
+    std::printf("frames recorded %llu, dropped %llu\n",
+                static_cast<unsigned long long>(session.frameCount()),
+                static_cast<unsigned long long>(summary.frames_dropped));
+    int tracked = 0;
+    for (const SessionEvent& e : session.events()) {
+        if (e.kind == EventKind::TipUpdate &&
+            e.payload_json.find("tracking") != std::string::npos) {
+            ++tracked;
+        }
+    }
+    EXPECT_EQ(tracked, window->procedure()->trackedFrames());
+}
+
+TEST_F(TrackingInsertionTest, WithTrackingOffTheTrackedTipIsOnlyShown) {
+    open(false);
+    widgets::registerCoreMetaTypes();
+    QSignalSpy tracked(window->procedure(), &ProcedureController::trackedTip);
+    QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
+    window->action("plan")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
+    window->action("start")->trigger();
+    ASSERT_EQ(window->procedure()->phase(), RunPhase::Inserting);
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->digest().latest() &&
+                                 window->procedure()->digest().latest()->insertion_depth_mm > 30.0,
+                             60000);
+    EXPECT_GT(tracked.count(), 10);                   // the tracker runs and its tip is shown...
+    EXPECT_EQ(window->procedure()->tipUpdates(), 0);  // ...but nothing is fed back
+    EXPECT_EQ(window->procedure()->replans(), 0);
+    EXPECT_NE(window->procedurePanel()
+                  ->valueText(QStringLiteral("tracking"))
+                  .indexOf(QStringLiteral("shown only")),
+              -1);
+    // Switching it on mid-insertion (Ctrl+T) feeds the next tracked tips back.
+    QTest::keyClick(window.get(), Qt::Key_T, Qt::ControlModifier);
+    EXPECT_TRUE(window->procedure()->automaticTracking());
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->tipUpdates() > 5, 10000);
+}
+
+}  // namespace
+}  // namespace needlesteer::console

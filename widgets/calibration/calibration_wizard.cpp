@@ -1,0 +1,48 @@
+#include "widgets/calibration/calibration_wizard.h"
+
+#include "widgets/calibration/board_page.h"
+#include "widgets/calibration/curvature_page.h"
+#include "widgets/calibration/rectification_page.h"
+#include "widgets/calibration/save_page.h"
+
+namespace needlesteer::widgets {
+
+CalibrationWizard::CalibrationWizard(CalibrationRig& rig, const QString& default_file,
+                                     QWidget* parent)
+    : QWizard(parent), rig_(rig) {
+    setObjectName(QStringLiteral("calibrationWizard"));
+    setWindowTitle(tr("Calibrate the camera"));
+    setWizardStyle(QWizard::ModernStyle);
+    setOption(QWizard::NoBackButtonOnStartPage);
+    board_page_ = new BoardPage(*this);
+    rectification_page_ = new RectificationPage(*this);
+    curvature_page_ = new CurvaturePage(*this);
+    save_page_ = new SavePage(*this, default_file);
+    setPage(kBoardPage, board_page_);
+    setPage(kRectificationPage, rectification_page_);
+    setPage(kCurvaturePage, curvature_page_);
+    setPage(kSavePage, save_page_);
+    resize(900, 760);
+}
+
+CalibrationWizard::~CalibrationWizard() = default;
+
+void CalibrationWizard::setLiveFrame(const cv::Mat& frame) {
+    latest_frame_ = frame;
+    emit liveFrame(frame);
+}
+
+void CalibrationWizard::done(int result) {
+    rig_.setLiveFramesWanted(false);
+    rig_.showChessboard(false);
+    if (result == QDialog::Accepted && draft_.calibration) {
+        std::optional<double> kappa;
+        if (draft_.apply_curvature && draft_.curvature) {
+            kappa = draft_.curvature->kappa_max_per_mm;
+        }
+        emit calibrationSaved(save_page_->file(), *draft_.calibration, kappa);
+    }
+    QWizard::done(result);
+}
+
+}  // namespace needlesteer::widgets
