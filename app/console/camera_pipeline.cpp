@@ -73,6 +73,11 @@ void CameraPipeline::setRawFramesWanted(bool wanted) {
         worker_, [w = worker_, wanted] { w->setRawFramesWanted(wanted); }, Qt::QueuedConnection);
 }
 
+void CameraPipeline::injectFrozenCamera(bool frozen) {
+    QMetaObject::invokeMethod(worker_, [w = worker_, frozen] { w->setFrozen(frozen); },
+                              Qt::QueuedConnection);
+}
+
 void CameraPipeline::onFrame(const ProcessedFrame& frame) {
     in_flight_->fetch_sub(1, std::memory_order_acq_rel);
     ++frames_received_;

@@ -28,6 +28,7 @@ class CameraPipeline : public QObject {
     void useCalibration(const vision::CameraCalibration& calibration);
     void showChessboard(bool shown);
     void setRawFramesWanted(bool wanted);
+    void injectFrozenCamera(bool frozen);  // fault injection (tests)
     // The insertion model's prediction, read by the tracker at its next frame (lock-free).
     void publishPrior(const TrackingPrior& prior) { prior_->publish(prior); }
 

@@ -218,7 +218,9 @@ void CameraWorker::grabNext() {
         }
         return;
     }
-    process(grab.frame.image, grab.frame.t_s, grab.frame.index);
+    if (!frozen_) {
+        process(grab.frame.image, grab.frame.t_s, grab.frame.index);
+    }
     // A live device or the simulated camera blocks in grab() until its next frame; a
     // recording is paced here at its frame rate.
     const bool paced_by_source = simulated_ != nullptr || settings_.source == CameraSource::Device;

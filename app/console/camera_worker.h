@@ -95,6 +95,9 @@ class CameraWorker : public QObject {
     void showChessboard(bool shown);
     // Raw (unrectified) frames for the calibration wizard, while wanted.
     void setRawFramesWanted(bool wanted);
+    // Fault injection: a frozen camera grabs on but delivers nothing (a USB camera that
+    // stalls), for the watchdog's tests.
+    void setFrozen(bool frozen) { frozen_ = frozen; }
 
   signals:
     void opened(const QString& description,
@@ -122,6 +125,7 @@ class CameraWorker : public QObject {
     std::optional<Configuration> insertion_entry_;
     QTimer timer_;
     bool raw_wanted_ = false;
+    bool frozen_ = false;
     bool failed_reported_ = false;
 
     // The simulated needle as the camera thread has received it.

@@ -223,6 +223,8 @@ void ProcedureController::start() {
     trigger_.reset();
     tracked_frames_ = 0;
     track_state_.clear();
+    frames_this_insertion_ = false;
+    since_last_frame_.invalidate();
     beginRecording();
     digest_.reset();
     measured_tip_.reset();
@@ -507,6 +509,7 @@ void ProcedureController::tick() {
         return;
     }
     checkStalePlan();
+    checkCameraStall();
     if (state_.phase() == RunPhase::Inserting && rig_->insertionComplete()) {
         state_.finished();
         const auto d = distanceToTarget();

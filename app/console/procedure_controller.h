@@ -6,6 +6,7 @@
 #include <optional>
 #include <vector>
 
+#include <QElapsedTimer>
 #include <QObject>
 
 #include "app/console/camera_worker.h"
@@ -68,6 +69,10 @@ public:
     // tip that has left the plan triggers the adaptive replanning (core/planning/
     // replan_trigger.h). When off, the tracked tip is only shown.
     bool automaticTracking() const { return automatic_tracking_; }
+    // Camera watchdog (procedure_tracking.cpp): with automatic tracking on, frames that stop
+    // arriving for kCameraStallMs pause the insertion: the plan would otherwise be followed
+    // blind while the operator believes the camera watches it.
+    static constexpr qint64 kCameraStallMs = 1000;
     int trackedFrames() const { return tracked_frames_; }
     // What the insertion model predicts now, for the tracker's prior.
     TrackingPrior trackingPrior() const;
@@ -143,6 +148,9 @@ private:
     double next_stale_check_mm_ = 0.0;
     static constexpr double kStaleLookaheadMm = 8.0;
     bool automatic_tracking_ = false;
+    void checkCameraStall();
+    QElapsedTimer since_last_frame_;
+    bool frames_this_insertion_ = false;
     ReplanTrigger trigger_;
     int tracked_frames_ = 0;
     QString track_state_;

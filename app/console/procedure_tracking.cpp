@@ -55,6 +55,10 @@ void ProcedureController::setAutomaticTracking(bool on) {
 
 void ProcedureController::onCameraFrame(const ProcessedFrame& frame) {
     const bool underway = state_.insertionUnderway();
+    if (underway) {
+        since_last_frame_.restart();
+        frames_this_insertion_ = true;
+    }
     if (recording_ && underway && !frame.rectified.empty()) {
         recording_->frame(frame.rectified, sessionTime(), frame.index);
     }
@@ -99,6 +103,31 @@ void ProcedureController::onCameraFrame(const ProcessedFrame& frame) {
         emit tipCorrectionApplied(sessionTime(), frame.tip);
         requestAdaptiveReplan(frame.tip, tr("a tracked tip off the plan"), depth);
     }
+}
+
+void ProcedureController::checkCameraStall() {
+    if (!automatic_tracking_ || !frames_this_insertion_ || state_.phase() != RunPhase::Inserting ||
+        !since_last_frame_.isValid() || since_last_frame_.elapsed() < kCameraStallMs) {
+        return;
+    }
+    const qint64 ms = since_last_frame_.elapsed();
+    if (rig_) {
+        rig_->pause();
+    }
+    state_.pause();
+    frames_this_insertion_ = false;  // re-armed by the next frame
+    log(LogLevel::Error, tr("PAUSED: no camera frame for %1 ms while tracking the tip.").arg(ms));
+    if (recording_) {
+        recording_->event(faultEvent(sessionTime(), "camera_stall",
+                                     "paused: no camera frame for " + std::to_string(ms) + " ms"));
+    }
+    emit notice(Severity::Fault, QStringLiteral("camera-stall"),
+                tr("Paused: the camera has sent no frame for %1 s, so the tip is not being "
+                   "tracked.")
+                    .arg(ms / 1000.0, 0, 'f', 1),
+                tr("Check the camera. Resume continues when frames come back; to continue on the "
+                   "model alone, switch Auto-track off (Ctrl+T) and Resume."));
+    setPhase(tr("Paused: the camera stopped sending frames."));
 }
 
 }  // namespace needlesteer::console

@@ -2,6 +2,7 @@
 #include <filesystem>
 
 #include <gtest/gtest.h>
+#include <QElapsedTimer>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
@@ -156,6 +157,36 @@ TEST_F(TrackingInsertionTest, WithTrackingOffTheTrackedTipIsOnlyShown) {
     QTest::keyClick(window.get(), Qt::Key_T, Qt::ControlModifier);
     EXPECT_TRUE(window->procedure()->automaticTracking());
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->tipUpdates() > 5, 10000);
+}
+
+TEST_F(TrackingInsertionTest, ACameraThatStopsSendingFramesPausesATrackedInsertion) {
+    open(true);
+    QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
+    window->action("plan")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
+    window->action("start")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->trackedFrames() > 10, 20000);
+    QElapsedTimer since_freeze;
+    window->camera()->injectFrozenCamera(true);
+    since_freeze.start();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Paused, 5000);
+    const qint64 detected_ms = since_freeze.elapsed();
+    std::printf("camera stall detected after %lld ms\n", static_cast<long long>(detected_ms));
+    EXPECT_GE(detected_ms, ProcedureController::kCameraStallMs - 100);  // not before the limit
+    EXPECT_LT(detected_ms, ProcedureController::kCameraStallMs + 2500);  // + frames in flight, one tick
+    EXPECT_NE(window->noticeBanner()->text().indexOf(QStringLiteral("camera")), -1)
+        << window->noticeBanner()->text().toStdString();
+    // Paused means no motion: the depth holds.
+    const double held = window->procedure()->digest().latest()->insertion_depth_mm;
+    QTest::qWait(500);
+    EXPECT_NEAR(window->procedure()->digest().latest()->insertion_depth_mm, held, 0.05);
+    // Frames back, Resume continues.
+    window->camera()->injectFrozenCamera(false);
+    window->action("resume")->trigger();
+    EXPECT_EQ(window->procedure()->phase(), RunPhase::Inserting);
+    const int tracked = window->procedure()->trackedFrames();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->trackedFrames() > tracked + 5, 10000);
+    EXPECT_EQ(window->procedure()->phase(), RunPhase::Inserting);
 }
 
 }  // namespace
