@@ -176,7 +176,12 @@ TEST_F(TrackingInsertionTest, ACameraThatStopsSendingFramesPausesATrackedInserti
     EXPECT_LT(detected_ms, ProcedureController::kCameraStallMs + 2500);  // + frames in flight, one tick
     EXPECT_NE(window->noticeBanner()->text().indexOf(QStringLiteral("camera")), -1)
         << window->noticeBanner()->text().toStdString();
-    // Paused means no motion: the depth holds.
+    // Paused means no motion: once the telemetry shows the stop (the GUI drains it behind the
+    // control loop), the depth holds.
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->digest().latest()->fsm_state == DutyCycleState::Stop &&
+                                 window->procedure()->digest().latest()->nu_mm_s == 0.0,
+                             5000);
+    QTest::qWait(200);
     const double held = window->procedure()->digest().latest()->insertion_depth_mm;
     QTest::qWait(500);
     EXPECT_NEAR(window->procedure()->digest().latest()->insertion_depth_mm, held, 0.05);
