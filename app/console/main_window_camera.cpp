@@ -3,6 +3,7 @@
 #include <QAction>
 #include <QImage>
 #include <QStatusBar>
+#include <opencv2/imgproc.hpp>
 
 #include "app/console/main_window.h"
 
@@ -10,15 +11,15 @@ namespace needlesteer::console {
 
 namespace {
 
-// A deep copy: the view keeps its image while the camera thread goes on.
-QImage toQImage(const cv::Mat& bgr) {
-    if (bgr.type() == CV_8UC1) {
-        return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<int>(bgr.step),
-                      QImage::Format_Grayscale8)
-            .copy();
-    }
-    return QImage(bgr.data, bgr.cols, bgr.rows, static_cast<int>(bgr.step), QImage::Format_BGR888)
-        .copy();
+// A deep copy in the painter's native format (32-bit RGB): the view keeps its image while the
+// camera thread goes on, and drawing it needs no format conversion at every repaint.
+QImage toQImage(const cv::Mat& image) {
+    QImage out(image.cols, image.rows, QImage::Format_RGB32);
+    cv::Mat wrapped(image.rows, image.cols, CV_8UC4, out.bits(),
+                    static_cast<std::size_t>(out.bytesPerLine()));
+    cv::cvtColor(image, wrapped,
+                 image.type() == CV_8UC1 ? cv::COLOR_GRAY2BGRA : cv::COLOR_BGR2BGRA);
+    return out;
 }
 
 }  // namespace
