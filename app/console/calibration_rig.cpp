@@ -4,6 +4,7 @@
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrent>
 
+#include "core/geometry/polygon.h"
 #include "core/vision/plane_rectification.h"
 #include "core/vision/tip_tracker.h"
 #include "hw/camera/phantom_scene.h"
@@ -86,11 +87,8 @@ std::vector<std::vector<Eigen::Vector2d>> simulatedPureInsertions(
         camera::simulatedCameraFor(scenario, scenario.simulation->seed, fps));
     const camera::PhantomScene phantom = camera::phantomSceneFor(scenario);
     const vision::Rectifier rectifier(calibration.rectification());
-    Eigen::Vector2d lo = scenario.workspace.polygon.vertices.front(), hi = lo;
-    for (const auto& v : scenario.workspace.polygon.vertices) {
-        lo = lo.cwiseMin(v);
-        hi = hi.cwiseMax(v);
-    }
+    const BoundingBox box = boundingBox(scenario.workspace.polygon);
+    const Eigen::Vector2d lo = box.min, hi = box.max;
     const double kappa_true = std::abs(scenario.simulation->kappa_max_true_per_mm);
     const double kappa_planned = std::abs(scenario.needle.kappa_max_per_mm);
     std::vector<std::vector<Eigen::Vector2d>> trajectories;

@@ -3,26 +3,11 @@
 #include <QAction>
 #include <QImage>
 #include <QStatusBar>
-#include <opencv2/imgproc.hpp>
 
 #include "app/console/main_window.h"
+#include "widgets/calibration/frame_preview.h"
 
 namespace needlesteer::console {
-
-namespace {
-
-// A deep copy in the painter's native format (32-bit RGB): the view keeps its image while the
-// camera thread goes on, and drawing it needs no format conversion at every repaint.
-QImage toQImage(const cv::Mat& image) {
-    QImage out(image.cols, image.rows, QImage::Format_RGB32);
-    cv::Mat wrapped(image.rows, image.cols, CV_8UC4, out.bits(),
-                    static_cast<std::size_t>(out.bytesPerLine()));
-    cv::cvtColor(image, wrapped,
-                 image.type() == CV_8UC1 ? cv::COLOR_GRAY2BGRA : cv::COLOR_BGR2BGRA);
-    return out;
-}
-
-}  // namespace
 
 void MainWindow::buildCamera() {
     camera_ = new CameraPipeline(parts_.config->camera, parts_.world, this);
@@ -134,7 +119,7 @@ void MainWindow::applyCalibration(const QString& file, const vision::CameraCalib
 
 void MainWindow::onCameraFrame(const ProcessedFrame& frame) {
     if (!frame.rectified.empty()) {
-        view_->setCameraFrame(toQImage(frame.rectified), frame.px_per_mm);
+        view_->setCameraFrame(widgets::toQImage(frame.rectified), frame.px_per_mm);
     }
     procedure_->onCameraFrame(frame);
 }

@@ -3,30 +3,17 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/geometry/polygon.h"
 #include "core/vision/chessboard.h"
 #include "core/vision/plane_calibration.h"
 
 namespace needlesteer::camera {
 
-namespace {
-
-void boundingBox(const Workspace& workspace, Eigen::Vector2d& lo, Eigen::Vector2d& hi) {
-    lo = workspace.polygon.vertices.front();
-    hi = lo;
-    for (const auto& v : workspace.polygon.vertices) {
-        lo = lo.cwiseMin(v);
-        hi = hi.cwiseMax(v);
-    }
-}
-
-}  // namespace
-
 SimulatedCameraConfig simulatedCameraFor(const Scenario& scenario, std::uint64_t seed, double fps) {
     SimulatedCameraConfig config;
     if (!scenario.workspace.polygon.vertices.empty()) {
-        Eigen::Vector2d lo, hi;
-        boundingBox(scenario.workspace, lo, hi);
-        config.camera.look_at_mm = 0.5 * (lo + hi);
+        const BoundingBox box = boundingBox(scenario.workspace.polygon);
+        config.camera.look_at_mm = 0.5 * (box.min + box.max);
     }
     config.fps = fps;
     config.seed = seed;
@@ -37,9 +24,7 @@ Eigen::Vector2d rectifiedAreaFor(const Workspace& workspace, double margin_mm) {
     if (workspace.polygon.vertices.empty()) {
         return {0.0, 0.0};
     }
-    Eigen::Vector2d lo, hi;
-    boundingBox(workspace, lo, hi);
-    return hi + Eigen::Vector2d::Constant(margin_mm);
+    return boundingBox(workspace.polygon).max + Eigen::Vector2d::Constant(margin_mm);
 }
 
 vision::CameraCalibration calibrateSimulatedCamera(SimulatedCamera& camera,

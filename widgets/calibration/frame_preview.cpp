@@ -1,6 +1,7 @@
 #include "widgets/calibration/frame_preview.h"
 
 #include <QPainter>
+#include <opencv2/imgproc.hpp>
 
 namespace needlesteer::widgets {
 
@@ -8,9 +9,12 @@ QImage toQImage(const cv::Mat& image) {
     if (image.empty()) {
         return {};
     }
-    const QImage::Format format =
-        image.type() == CV_8UC1 ? QImage::Format_Grayscale8 : QImage::Format_BGR888;
-    return QImage(image.data, image.cols, image.rows, static_cast<int>(image.step), format).copy();
+    QImage out(image.cols, image.rows, QImage::Format_RGB32);
+    cv::Mat wrapped(image.rows, image.cols, CV_8UC4, out.bits(),
+                    static_cast<std::size_t>(out.bytesPerLine()));
+    cv::cvtColor(image, wrapped,
+                 image.type() == CV_8UC1 ? cv::COLOR_GRAY2BGRA : cv::COLOR_BGR2BGRA);
+    return out;
 }
 
 FramePreview::FramePreview(QWidget* parent) : QWidget(parent) {

@@ -37,7 +37,8 @@ class FramePreview : public QWidget {
     QString message_;
 };
 
-// A deep copy of an 8-bit BGR or grey cv::Mat as a QImage.
+// A deep copy of an 8-bit BGR or grey cv::Mat as a QImage in the painter's native format
+// (32-bit RGB), so drawing it needs no conversion at every repaint.
 QImage toQImage(const cv::Mat& image);
 
 }  // namespace needlesteer::widgets
