@@ -22,3 +22,8 @@ if(TARGET bench_control AND orocos_kdl_FOUND)
     target_link_libraries(bench_control PRIVATE ${orocos_kdl_LIBRARIES})
     target_compile_definitions(bench_control PRIVATE NEEDLESTEER_HAVE_KDL=1)
 endif()
+
+# The console view's paint cost needs the widgets (Qt offscreen platform).
+if(TARGET bench_view)
+    target_link_libraries(bench_view PRIVATE needlesteer_widgets_view needlesteer_widgets_calibration)
+endif()

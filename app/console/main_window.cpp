@@ -8,7 +8,9 @@
 #include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "app/console/operator_journal.h"
 #include "core/common/version.h"
+#include "core/session/event_payloads.h"
 
 namespace needlesteer::console {
 
@@ -115,6 +117,34 @@ void MainWindow::buildDocks() {
     resizeDocks({dc_dock, log_dock}, {700, 500}, Qt::Horizontal);
 }
 
+// Every click, tool edit and log line goes into the session record (issue 7): into the
+// session of the insertion being recorded, or kept for the next one.
+void MainWindow::connectSessionRecord() {
+    connect(log_, &LogPanel::logged, procedure_, [this](LogLevel level, const QString& text) {
+        const char* name = level == LogLevel::Error     ? "error"
+                           : level == LogLevel::Warning ? "warning"
+                                                        : "info";
+        procedure_->noteOperatorEvent(logEvent(0.0, name, text.toStdString()));
+    });
+    connect(view_, &widgets::PlaneView::clicked, procedure_,
+            [this](widgets::PlaneTool tool, const QString& action, double x_mm, double y_mm) {
+                procedure_->noteOperatorEvent(toolEvent(0.0, EventKind::Click,
+                                                        widgets::toolName(tool).toStdString(),
+                                                        action.toStdString(),
+                                                        Eigen::Vector2d(x_mm, y_mm)));
+            });
+    auto* undo = new UndoStackWatcher(document_.undoStack(), this);
+    connect(undo, &UndoStackWatcher::changed, procedure_,
+            [this](const QString& kind, const QString& text) {
+                // An edit is credited to the view's active tool; undo and redo to themselves.
+                const QString tool =
+                    kind == QLatin1String("edit") ? widgets::toolName(view_->tool()) : kind;
+                procedure_->noteOperatorEvent(toolEvent(0.0, EventKind::ToolEdit,
+                                                        tool.toStdString(),
+                                                        (kind + QStringLiteral(": ") + text).toStdString()));
+            });
+}
+
 void MainWindow::connectProcedure() {
     connect(procedure_, &ProcedureController::phaseChanged, this, &MainWindow::onPhaseChanged);
     connect(procedure_, &ProcedureController::planChanged, this, &MainWindow::onPlanChanged);
@@ -126,6 +156,7 @@ void MainWindow::connectProcedure() {
         }
     });
     connect(procedure_, &ProcedureController::logMessage, log_, &LogPanel::log);
+    connectSessionRecord();
     connect(procedure_, &ProcedureController::tipCorrectionApplied, this,
             [this](double t_s, const Configuration& tip) {
                 dc_plot_->addCorrection(t_s);
@@ -220,7 +251,7 @@ void MainWindow::onFrame() {
                                   parts_.config->control_loop.rate_hz);
     }
     panel_->setCounts(procedure_->replans(), procedure_->tipUpdates());
-    panel_->setDiagnostics(view_->lastPaintMs(), probe_->latencyP99Ms());
+    panel_->setDiagnostics(view_->medianPaintMs(), probe_->latencyP99Ms());
     if (camera_->isOpen()) {
         panel_->setCameraRate(camera_->measuredFps(), camera_->lastProcessingMs());
     }

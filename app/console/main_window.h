@@ -73,6 +73,7 @@ private:
     void buildMenus();
     void buildToolBars();
     void connectProcedure();
+    void connectSessionRecord();
     void updateRunControls();
     void onPhaseChanged(RunPhase phase, const QString& detail);
     void onPlanChanged();

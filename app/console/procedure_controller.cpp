@@ -1,19 +1,12 @@
 #include "app/console/procedure_controller.h"
 
-#include <QCoreApplication>
-#include <QPointer>
-#include <QtConcurrent/QtConcurrent>
-
-#include "core/planning/plan_following.h"
-#include "core/planning/validity_checker.h"
-#include "core/session/event_payloads.h"
-
 #include <cmath>
 
 #include "core/common/angles.h"
 #include "core/scenario/scenario_error.h"
 #include "core/scenario/scenario_loader.h"
 #include "core/scenario/scenario_writer.h"
+#include "core/session/event_payloads.h"
 
 namespace needlesteer::console {
 
@@ -235,59 +228,6 @@ void ProcedureController::start() {
     setPhase(tr("Inserting. Correct the tip with the Tip tool (K) when it drifts; Esc or Space stops."));
 }
 
-double ProcedureController::sessionTime() const {
-    return digest_.latest() ? digest_.latest()->t_s : 0.0;
-}
-
-void ProcedureController::beginRecording() {
-    std::string error;
-    recording_ = InsertionRecording::begin(session_folder_, document_->scenario(), 1000.0, error);
-    if (!recording_) {
-        log(LogLevel::Warning, tr("This insertion is NOT recorded: %1").arg(QString::fromStdString(error)));
-        emit notice(Severity::Warning, QStringLiteral("recording"),
-                    tr("This insertion is not being recorded: %1").arg(QString::fromStdString(error)),
-                    tr("Free disk space or fix the sessions folder's permissions before the next insertion."));
-        return;
-    }
-    log(LogLevel::Info, tr("Recording the session to %1").arg(QString::fromStdString(recording_->file().string())));
-    recording_->event(runEvent(0.0, EventKind::Start, "operator"));
-    if (current_plan_) {
-        recording_->plan(0.0, *current_plan_, false, "initial");
-    }
-}
-
-void ProcedureController::endRecording(const std::string& reason) {
-    if (!recording_) {
-        return;
-    }
-    const std::optional<double> error = distanceToTarget();
-    recording_->event(runEvent(sessionTime(), EventKind::Stop, reason, error));
-    // Finishing drains the queues and joins the recorder thread: off the GUI thread, which
-    // never waits on the disk. The result comes back as a log line.
-    std::shared_ptr<InsertionRecording> closing(std::move(recording_));
-    QPointer<ProcedureController> self(this);
-    (void)QtConcurrent::run([closing, reason, error, self] {
-        closing->finish(reason, error);
-        const QString file = QString::fromStdString(closing->file().string());
-        const QString failure = QString::fromStdString(closing->failure());
-        const auto dropped = closing->dropped();
-        QMetaObject::invokeMethod(
-            qApp,
-            [self, file, failure, dropped] {
-                if (!self) {
-                    return;
-                }
-                if (failure.isEmpty()) {
-                    self->log(LogLevel::Info, tr("Session saved: %1 (%2 dropped).").arg(file).arg(dropped));
-                } else {
-                    self->log(LogLevel::Error, tr("The session recording failed: %1").arg(failure));
-                }
-                emit self->sessionSaved(file, failure.isEmpty());
-            },
-            Qt::QueuedConnection);
-    });
-}
-
 void ProcedureController::pause() {
     if (rig_ && state_.pause()) {
         rig_->pause();
@@ -430,60 +370,6 @@ void ProcedureController::onScenarioChanged(widgets::ScenarioPart part) {
     // The workspace changed under the needle (section IV-A): adapt from the best tip.
     // The model tip already starts from the last correction (RigSession::correctTip).
     requestAdaptiveReplan(estimatedTip(), tr("a workspace change"));
-}
-
-// While no path from the tip has been found, the needle follows the last plan's curvatures
-// from where it is (core/planning/plan_following.h). Every millimetre of insertion: if that
-// path reaches an obstacle or the workspace border within kStaleLookaheadMm, stop the motion,
-// as the operator would, before the needle cuts into it.
-void ProcedureController::checkStalePlan() {
-    if (!stale_plan_ || !current_plan_ || state_.phase() != RunPhase::Inserting) {
-        return;
-    }
-    const double depth = estimatedDepth();
-    if (depth < next_stale_check_mm_) {
-        return;
-    }
-    next_stale_check_mm_ = depth + 1.0;
-    const Plan plan = planInForce();
-    const Scenario& now = document_->scenario();
-    const StateValidityChecker checker(now.workspace, now.obstacles, 0.0);
-    if (!followingIsSafe(plan, estimatedTip(), depth, ArcMotionValidator(checker),
-                         kStaleLookaheadMm)) {
-        if (rig_) {
-            rig_->stop();
-        }
-        state_.stop();
-        stale_plan_ = false;
-        log(LogLevel::Error, tr("STOP: no path from the tip, and the last plan would reach an "
-                                "obstacle or the border within %1 mm.")
-                                 .arg(kStaleLookaheadMm, 0, 'f', 0));
-        if (recording_) {
-            recording_->event(faultEvent(sessionTime(), "no_safe_path",
-                                         "stopped: the last plan would reach an obstacle"));
-        }
-        emit notice(Severity::Fault, QStringLiteral("no-safe-path"),
-                    tr("Stopped: no path from the tip, and the last plan would reach an obstacle "
-                       "or the workspace border within %1 mm.")
-                        .arg(kStaleLookaheadMm, 0, 'f', 0),
-                    tr("Correct the tip if the image shows it elsewhere, or change the "
-                       "workspace; Resume continues, Reset starts over."));
-        setPhase(tr("Stopped before an obstacle: no path from the tip."));
-    }
-}
-
-void ProcedureController::raiseFault(const QString& what, const QString& todo) {
-    if (rig_) {
-        rig_->stop();
-    }
-    state_.fault();
-    fault_latched_ = true;
-    if (recording_) {
-        recording_->event(faultEvent(sessionTime(), "rig_fault", what.toStdString()));
-    }
-    log(LogLevel::Error, tr("FAULT: %1").arg(what));
-    emit notice(Severity::Fault, QStringLiteral("rig-fault"), what, todo);
-    setPhase(tr("Fault: %1 %2").arg(what, todo));
 }
 
 void ProcedureController::tick() {

@@ -13,6 +13,7 @@
 #include "app/console/insertion_recording.h"
 #include "app/console/log_panel.h"
 #include "app/console/notice_banner.h"
+#include "app/console/operator_journal.h"
 #include "app/console/plan_types.h"
 #include "app/console/planner_worker.h"
 #include "app/console/rig_session.h"
@@ -79,6 +80,8 @@ public:
 
     // Empty when the scenario can be planned; else why not (the strict loader's words).
     static QString scenarioProblem(const Scenario& scenario);
+    // What waits for the next insertion's session (tests).
+    const OperatorJournal& journal() const { return journal_; }
 
 public slots:
     void plan();
@@ -95,6 +98,10 @@ public slots:
     void onCameraFrame(const needlesteer::console::ProcessedFrame& frame);
     // Drains the rig's telemetry; the console's frame timer calls it 30 times a second.
     void tick();
+    // A click, tool edit or log line of the console (its t_s is ignored): into the session
+    // of the insertion being recorded, at the session's time, or else kept in the journal
+    // for the next insertion's session.
+    void noteOperatorEvent(needlesteer::SessionEvent event);
 
 signals:
     void phaseChanged(needlesteer::console::RunPhase phase, const QString& detail);
@@ -133,6 +140,7 @@ private:
     RigFactory rig_factory_;
     std::unique_ptr<RigSession> rig_;
     std::unique_ptr<InsertionRecording> recording_;
+    OperatorJournal journal_;  // clicks, edits and log lines between insertions
     std::filesystem::path session_folder_ = InsertionRecording::defaultFolder();
     RunState state_;
     std::optional<PlanOutcome> current_plan_;

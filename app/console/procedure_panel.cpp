@@ -80,7 +80,7 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
     addRow(g3, QStringLiteral("rate"), tr("Rate"));
     addRow(g3, QStringLiteral("jitter"), tr("Wake-up late p99 / max"));
     addRow(g3, QStringLiteral("work"), tr("Cycle work p99"));
-    addRow(g3, QStringLiteral("gui"), tr("View render / GUI latency p99"));
+    addRow(g3, QStringLiteral("gui"), tr("View render median / GUI latency p99"));
     layout->addWidget(loop);
 
     auto* camera = new QGroupBox(tr("Camera"), this);

@@ -287,6 +287,16 @@ SessionEvent toolEvent(double t_s, EventKind kind, const std::string& tool,
     return makeEvent(t_s, kind, payload);
 }
 
+SessionEvent beforeStart(SessionEvent event, double seconds_before_start) {
+    event.t_s = 0.0;
+    json payload = json::parse(event.payload_json, nullptr, false);
+    if (payload.is_object()) {
+        payload["before_start_s"] = seconds_before_start;
+        event.payload_json = payload.dump();
+    }
+    return event;
+}
+
 SessionEvent workspaceChangeEvent(double t_s, const Workspace& workspace,
                                   const std::vector<Obstacle>& obstacles, double safety_margin_mm) {
     json list = json::array();

@@ -69,6 +69,11 @@ SessionEvent toolEvent(double t_s, EventKind kind, const std::string& tool,
                        const std::string& action,
                        std::optional<Eigen::Vector2d> at_mm = std::nullopt);
 
+// `event` as it goes into a session that started `seconds_before_start` after it happened
+// (the console's clicks and edits between insertions): at session time 0, with
+// "before_start_s" in its payload. A payload that is not a JSON object is kept as it is.
+SessionEvent beforeStart(SessionEvent event, double seconds_before_start);
+
 // The workspace and obstacles now in force, in the scenario file's form.
 SessionEvent workspaceChangeEvent(double t_s, const Workspace& workspace,
                                   const std::vector<Obstacle>& obstacles, double safety_margin_mm);

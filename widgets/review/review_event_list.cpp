@@ -59,6 +59,11 @@ QString describeEvent(const SessionEvent& event) {
             detail = text(j, "reason");
             break;
     }
+    // The console's clicks, edits and log lines from before the insertion (kept for it).
+    if (j.is_object() && j.contains("before_start_s") && j["before_start_s"].is_number()) {
+        detail += QStringLiteral(" (%1 s before the start)")
+                      .arg(j["before_start_s"].get<double>(), 0, 'f', 1);
+    }
     QString line = QStringLiteral("%1 s  %2").arg(event.t_s, 9, 'f', 3).arg(kind);
     if (!detail.isEmpty()) {
         line += QStringLiteral(": ") + detail;

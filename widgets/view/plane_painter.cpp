@@ -137,6 +137,7 @@ void drawObstacles(QPainter& p, const ViewTransform& t, const PlaneGeometry& g,
     }
 }
 
+// The plans: the Arc-RRT tree, superseded plans faded (Fig. 8) and the plan in force.
 void drawPlans(QPainter& p, const ViewTransform& t, const PlaneScene& scene) {
     const PlaneOverlays& o = *scene.overlays;
     if (scene.show_tree && !o.tree.empty()) {
@@ -145,17 +146,28 @@ void drawPlans(QPainter& p, const ViewTransform& t, const PlaneScene& scene) {
             p.drawLine(t.toWidget(e.from), t.toWidget(e.to));
         }
     }
+    // Thin solid lines: a dashed pen costs several times more to stroke, and with automatic
+    // tracking there may be a replan every millimetre. Only the latest few are drawn: older
+    // ones are clutter under them (the session keeps every plan for review).
     p.setBrush(Qt::NoBrush);
-    p.setPen(QPen(style::earlierPlan(), 1.4, Qt::DashLine, Qt::RoundCap));
-    for (const Polyline& path : o.earlier_paths) {
-        p.drawPolyline(toWidget(t, path));
+    p.setPen(QPen(style::earlierPlan(), 1.3, Qt::SolidLine, Qt::RoundCap));
+    const std::size_t first = o.earlier_paths.size() > kEarlierPlansShown
+                                  ? o.earlier_paths.size() - kEarlierPlansShown
+                                  : 0;
+    for (std::size_t i = first; i < o.earlier_paths.size(); ++i) {
+        p.drawPolyline(toWidget(t, o.earlier_paths[i]));
     }
     if (o.current_path.size() >= 2) {
         drawHaloPolyline(p, toWidget(t, o.current_path),
                          o.current_path_reaches_target ? style::plan() : style::planInvalid(),
                          2.6, o.current_path_reaches_target ? Qt::SolidLine : Qt::DashLine);
     }
+}
+
+void drawNeedleTrace(QPainter& p, const ViewTransform& t, const PlaneScene& scene) {
+    const PlaneOverlays& o = *scene.overlays;
     if (o.needle_trace.size() >= 2) {
+        p.setBrush(Qt::NoBrush);
         p.setPen(QPen(style::needle(), 2.0, Qt::SolidLine, Qt::RoundCap, Qt::RoundJoin));
         p.drawPolyline(toWidget(t, o.needle_trace));
     }
@@ -312,11 +324,18 @@ PlaneGeometry buildPlaneGeometry(const ViewTransform& t, const QSize& size, cons
     return g;
 }
 
-void paintPlaneScene(QPainter& painter, const ViewTransform& transform, const QSize& size,
-                     const PlaneScene& scene) {
+void paintPlaneBackground(QPainter& painter, const ViewTransform& transform, const QSize& size,
+                          const PlaneScene& scene) {
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, true);
     drawBackground(painter, transform, size, scene);
+    painter.restore();
+}
+
+void paintPlaneSceneLayer(QPainter& painter, const ViewTransform& transform, const QSize& size,
+                          const PlaneScene& scene) {
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
     PlaneGeometry local;
     if (scene.geometry == nullptr) {
         local = buildPlaneGeometry(transform, size, *scene.scenario);
@@ -325,11 +344,26 @@ void paintPlaneScene(QPainter& painter, const ViewTransform& transform, const QS
     drawWorkspace(painter, geometry);
     drawObstacles(painter, transform, geometry, scene);
     drawPlans(painter, transform, scene);
+    painter.restore();
+}
+
+void paintPlaneLiveLayer(QPainter& painter, const ViewTransform& transform, const QSize& size,
+                         const PlaneScene& scene) {
+    painter.save();
+    painter.setRenderHint(QPainter::Antialiasing, true);
+    drawNeedleTrace(painter, transform, scene);
     drawEntryAndTarget(painter, transform, scene);
     drawTips(painter, transform, scene);
     drawGesture(painter, transform, scene.gesture);
     drawHud(painter, transform, size, scene);
     painter.restore();
+}
+
+void paintPlaneScene(QPainter& painter, const ViewTransform& transform, const QSize& size,
+                     const PlaneScene& scene) {
+    paintPlaneBackground(painter, transform, size, scene);
+    paintPlaneSceneLayer(painter, transform, size, scene);
+    paintPlaneLiveLayer(painter, transform, size, scene);
 }
 
 }  // namespace needlesteer::widgets

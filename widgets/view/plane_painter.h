@@ -57,9 +57,26 @@ struct PlaneScene {
 };
 
 // Paints one frame: background (camera frame or a neutral phantom drawn from the
-// workspace), overlays in plane millimetres, then the gesture and the heads-up text.
+// workspace), overlays in plane millimetres, then the gesture and the heads-up text. The
+// same as the three layers below, in order.
 void paintPlaneScene(QPainter& painter, const ViewTransform& transform, const QSize& size,
                      const PlaneScene& scene);
+
+// The layers of a frame. The scene layer holds what changes only with the scenario, a plan,
+// the selection or the zoom (workspace, obstacles with their margins, the tree, earlier and
+// current plans): the view caches it as an image, since with automatic tracking dozens of
+// superseded dashed plans would otherwise be stroked every frame. The live layer is what
+// moves every frame (needle trace, tips, gesture, heads-up text) and the entry and target
+// markers, which stay on top of the needle.
+void paintPlaneBackground(QPainter& painter, const ViewTransform& transform, const QSize& size,
+                          const PlaneScene& scene);
+void paintPlaneSceneLayer(QPainter& painter, const ViewTransform& transform, const QSize& size,
+                          const PlaneScene& scene);
+void paintPlaneLiveLayer(QPainter& painter, const ViewTransform& transform, const QSize& size,
+                         const PlaneScene& scene);
+
+// How many of the latest superseded plans the view draws (faded).
+constexpr std::size_t kEarlierPlansShown = 8;
 
 // Screen length of the entry's angle handle: constant in pixels so it stays grabbable.
 constexpr double kEntryHandlePx = 46.0;

@@ -87,16 +87,19 @@ void PlaneView::clearCameraFrame() {
 void PlaneView::setCurrentPlan(const Polyline& path, bool reaches_target) {
     overlays_.current_path = path;
     overlays_.current_path_reaches_target = reaches_target;
+    ++plans_revision_;
     requestRepaint();
 }
 
 void PlaneView::setEarlierPlans(const std::vector<Polyline>& paths) {
     overlays_.earlier_paths = paths;
+    ++plans_revision_;
     requestRepaint();
 }
 
 void PlaneView::setTree(const std::vector<TreeEdge>& tree) {
     overlays_.tree = tree;
+    ++plans_revision_;
     requestRepaint();
 }
 
@@ -123,6 +126,7 @@ void PlaneView::setNeedleTrace(const Polyline& trace) {
 
 void PlaneView::clearOverlays() {
     overlays_ = PlaneOverlays{};
+    ++plans_revision_;
     requestRepaint();
 }
 
@@ -187,6 +191,26 @@ const PlaneGeometry& PlaneView::geometry(const QSize& size) const {
     return geometry_;
 }
 
+const QImage& PlaneView::sceneLayer(const PlaneScene& scene, const QSize& size, qreal dpr,
+                                    const QFont& font) const {
+    const LayerKey key{{scenario_revision_, transform_.scale(), transform_.offset(), size},
+                       plans_revision_,
+                       show_tree_,
+                       dpr,
+                       selection_.kind,
+                       selection_.index};
+    if (!(key == layer_key_)) {
+        scene_layer_ = QImage(size * dpr, QImage::Format_ARGB32_Premultiplied);
+        scene_layer_.setDevicePixelRatio(dpr);
+        scene_layer_.fill(Qt::transparent);
+        QPainter layer(&scene_layer_);
+        layer.setFont(font);
+        paintPlaneSceneLayer(layer, transform_, size, scene);
+        layer_key_ = key;
+    }
+    return scene_layer_;
+}
+
 void PlaneView::render(QPainter& painter, const QSize& size) const {
     PlaneScene scene;
     scene.scenario = &shownScenario();
@@ -199,7 +223,10 @@ void PlaneView::render(QPainter& painter, const QSize& size) const {
     scene.gesture = gesture_;
     scene.hint = toolHint(tool_);
     scene.cursor_mm = cursor_mm_;
-    paintPlaneScene(painter, transform_, size, scene);
+    paintPlaneBackground(painter, transform_, size, scene);
+    const qreal dpr = painter.device() != nullptr ? painter.device()->devicePixelRatioF() : 1.0;
+    painter.drawImage(QPointF(0.0, 0.0), sceneLayer(scene, size, dpr, painter.font()));
+    paintPlaneLiveLayer(painter, transform_, size, scene);
 }
 
 void PlaneView::paintEvent(QPaintEvent*) {
@@ -207,8 +234,20 @@ void PlaneView::paintEvent(QPaintEvent*) {
     timer.start();
     QPainter painter(this);
     render(painter, size());
+    paint_ms_[static_cast<std::size_t>(paint_count_ % kPaintWindow)] =
+        static_cast<double>(timer.nsecsElapsed()) * 1e-6;
     ++paint_count_;
-    last_paint_ms_ = static_cast<double>(timer.nsecsElapsed()) * 1e-6;
+}
+
+double PlaneView::medianPaintMs() const {
+    const auto n = static_cast<std::size_t>(std::min(paint_count_, kPaintWindow));
+    if (n == 0) {
+        return 0.0;
+    }
+    std::array<double, kPaintWindow> sorted = paint_ms_;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(n / 2),
+                     sorted.begin() + static_cast<std::ptrdiff_t>(n));
+    return sorted[n / 2];
 }
 
 void PlaneView::resizeEvent(QResizeEvent*) {

@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include <QElapsedTimer>
@@ -72,9 +73,11 @@ public:
 
     // Draws the current frame into any painter (screenshots, the render benchmark).
     void render(QPainter& painter, const QSize& size) const;
-    // Paints so far and the last paint's duration (diagnostics panel).
+    // Paints so far and the median duration of the last kPaintWindow paints (diagnostics
+    // panel; one paint alone is too noisy to judge by). 0 before the first paint.
+    static constexpr int kPaintWindow = 64;
     int paintCount() const { return paint_count_; }
-    double lastPaintMs() const { return last_paint_ms_; }
+    double medianPaintMs() const;
 
 signals:
     // The operator gave the tip's position and orientation (tip correction tool).
@@ -83,6 +86,10 @@ signals:
     void hintChanged(const QString& hint);
     void editRefused(const QString& why);
     void cursorMoved(double x_mm, double y_mm);
+    // Every left press on the view: the active tool, what the press started ("move
+    // obstacle", "add corner", "pan"...) and where (plane mm). The console records it.
+    void clicked(needlesteer::widgets::PlaneTool tool, const QString& action, double x_mm,
+                 double y_mm);
 
 protected:
     void paintEvent(QPaintEvent* event) override;
@@ -130,6 +137,7 @@ private:
         bool moved = false;  // beyond the click tolerance
     };
 
+    static QString dragName(Drag kind);  // what a press started, for the session record
     const Scenario& shownScenario() const;
     Hit hitTest(const QPointF& px) const;
     Eigen::Vector2d planePoint(const QPointF& px) const;  // snapped when snapping is on
@@ -180,13 +188,33 @@ private:
     };
     const PlaneGeometry& geometry(const QSize& size) const;
     std::uint64_t scenario_revision_ = 0;  // bumped on every document change and preview
+    std::uint64_t plans_revision_ = 0;     // bumped when a plan, the tree or its display changes
+
+    // The scene layer (plane_painter.h), cached: rebuilt only when its key changes.
+    struct LayerKey {
+        GeometryKey geometry;
+        std::uint64_t plans = ~0ULL;
+        bool show_tree = false;
+        qreal device_pixel_ratio = 0.0;
+        PlaneSelection::Kind selection = PlaneSelection::Kind::None;
+        int selection_index = -1;
+        bool operator==(const LayerKey& o) const {
+            return geometry == o.geometry && plans == o.plans && show_tree == o.show_tree &&
+                   device_pixel_ratio == o.device_pixel_ratio && selection == o.selection &&
+                   selection_index == o.selection_index;
+        }
+    };
+    const QImage& sceneLayer(const PlaneScene& scene, const QSize& size, qreal dpr,
+                             const QFont& font) const;
+    mutable LayerKey layer_key_;
+    mutable QImage scene_layer_;
     mutable GeometryKey geometry_key_;
     mutable PlaneGeometry geometry_;
 
     QTimer frame_timer_;
     bool dirty_ = false;
     int paint_count_ = 0;
-    double last_paint_ms_ = 0.0;
+    std::array<double, kPaintWindow> paint_ms_{};  // ring, indexed by paint_count_
 };
 
 }  // namespace needlesteer::widgets

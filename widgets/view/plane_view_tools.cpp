@@ -144,6 +144,7 @@ void PlaneView::mousePressEvent(QMouseEvent* event) {
     if (event->button() != Qt::LeftButton) {
         return;
     }
+    QString action = tr("press");
     switch (tool_) {
         case PlaneTool::Select: {
             const Hit hit = hitTest(px);
@@ -165,17 +166,20 @@ void PlaneView::mousePressEvent(QMouseEvent* event) {
             } else {
                 beginDrag(hit.drag, px, hit.index, hit.vertex);
             }
+            action = dragName(drag_.kind);
             break;
         }
         case PlaneTool::Pan:
             beginDrag(Drag::Pan, px);
             setCursor(Qt::ClosedHandCursor);
+            action = dragName(drag_.kind);
             break;
         case PlaneTool::WorkspaceRect: beginDrag(Drag::DrawRect, px); break;
         case PlaneTool::CircleObstacle: beginDrag(Drag::DrawCircle, px); break;
         case PlaneTool::Entry:
             if (entry_locked_) {
                 refuse(tr("The entry point cannot move during an insertion."));
+                action = tr("refused (entry locked)");
                 break;
             }
             beginDrag(Drag::PlaceEntry, px);
@@ -183,9 +187,35 @@ void PlaneView::mousePressEvent(QMouseEvent* event) {
         case PlaneTool::Target: beginDrag(Drag::PlaceTarget, px); break;
         case PlaneTool::TipCorrection: beginDrag(Drag::PlaceTip, px); break;
         case PlaneTool::WorkspacePolygon:
-        case PlaneTool::PolygonObstacle: addPolygonCorner(px); break;
+        case PlaneTool::PolygonObstacle:
+            action = gesture_.polygon.empty() ? tr("first corner") : tr("add corner");
+            addPolygonCorner(px);
+            break;
     }
+    const Eigen::Vector2d mm = transform_.toPlane(px);
+    emit clicked(tool_, action, mm.x(), mm.y());
     update();
+}
+
+QString PlaneView::dragName(Drag kind) {
+    switch (kind) {
+        case Drag::None: return tr("nothing");
+        case Drag::Pan: return tr("pan");
+        case Drag::DrawRect: return tr("draw workspace");
+        case Drag::DrawCircle: return tr("draw obstacle");
+        case Drag::PlaceEntry: return tr("place entry");
+        case Drag::PlaceTarget: return tr("place target");
+        case Drag::PlaceTip: return tr("place tip");
+        case Drag::MoveEntry: return tr("move entry");
+        case Drag::TurnEntry: return tr("turn entry");
+        case Drag::MoveTarget: return tr("move target");
+        case Drag::ResizeTarget: return tr("resize target");
+        case Drag::MoveObstacle: return tr("move obstacle");
+        case Drag::ResizeCircle: return tr("resize obstacle");
+        case Drag::MoveObstacleVertex: return tr("move obstacle corner");
+        case Drag::MoveWorkspaceVertex: return tr("move workspace corner");
+    }
+    return tr("press");
 }
 
 void PlaneView::mouseMoveEvent(QMouseEvent* event) {

@@ -152,5 +152,17 @@ TEST(RecordedScene, ObstaclesOfTheExampleScenariosAreRead) {
     EXPECT_FALSE(sceneFromScenarioJson("not a scenario").valid);
 }
 
+TEST(BeforeStart, AKeptEventMovesToTimeZeroAndSaysHowLongBefore) {
+    const SessionEvent kept = beforeStart(logEvent(7.5, "info", "Opened x"), 4.25);
+    EXPECT_EQ(kept.t_s, 0.0);
+    EXPECT_EQ(kept.kind, EventKind::Log);
+    EXPECT_EQ(kept.payload_json,
+              R"({"before_start_s":4.25,"level":"info","message":"Opened x"})");
+    // A payload that is not an object (a newer writer's, say) is kept untouched.
+    const SessionEvent odd = beforeStart(SessionEvent{2.0, EventKind::Unknown, "[1,2]"}, 1.0);
+    EXPECT_EQ(odd.t_s, 0.0);
+    EXPECT_EQ(odd.payload_json, "[1,2]");
+}
+
 }  // namespace
 }  // namespace needlesteer

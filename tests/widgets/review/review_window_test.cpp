@@ -211,3 +211,19 @@ TEST(ReviewWithoutVideo, TheOverlayIsDrawnAndTheViewSaysWhy) {
 
 }  // namespace
 }  // namespace needlesteer::review
+
+namespace needlesteer::review {
+namespace {
+
+TEST(ReviewEventText, AClickFromBeforeTheStartSaysHowLongBefore) {
+    const SessionEvent kept = beforeStart(
+        toolEvent(3.0, EventKind::Click, "Target", "place target", Eigen::Vector2d(50, 95)), 12.34);
+    EXPECT_EQ(kept.t_s, 0.0);
+    EXPECT_EQ(describeEvent(kept).toStdString(),
+              "    0.000 s  click: Target place target (12.3 s before the start)");
+    const SessionEvent now = toolEvent(3.0, EventKind::ToolEdit, "undo", "undo: Set target");
+    EXPECT_EQ(describeEvent(now).toStdString(), "    3.000 s  tool edit: undo undo: Set target");
+}
+
+}  // namespace
+}  // namespace needlesteer::review

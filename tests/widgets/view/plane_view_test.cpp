@@ -241,6 +241,9 @@ TEST_F(PlaneViewTest, ManyDataUpdatesBetweenFramesCostOnePaint) {
     EXPECT_EQ(view->paintCount(), before);  // setters never paint by themselves
     QTRY_VERIFY_WITH_TIMEOUT(view->paintCount() > before, 2000);
     EXPECT_EQ(view->paintCount(), before + 1);
+    // The diagnostics panel's figure: a real duration, not a placeholder.
+    EXPECT_GT(view->medianPaintMs(), 0.0);
+    EXPECT_LT(view->medianPaintMs(), 1000.0);
 }
 
 TEST(ViewTransform, ZoomKeepsThePointUnderTheCursorAndFitShowsTheRect) {
