@@ -39,6 +39,7 @@ CameraPipeline::~CameraPipeline() {
 
 void CameraPipeline::open(const Scenario& scenario) {
     open_ = false;
+    calibration_.reset();  // the new phantom's comes with `opened`
     QMetaObject::invokeMethod(
         worker_, [w = worker_, scenario] { w->open(scenario); }, Qt::QueuedConnection);
 }

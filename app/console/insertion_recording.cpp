@@ -21,10 +21,10 @@ std::filesystem::path InsertionRecording::defaultFolder() {
     return std::filesystem::path(data.toStdString()) / "needlesteer" / "sessions";
 }
 
-std::unique_ptr<InsertionRecording> InsertionRecording::begin(const std::filesystem::path& folder,
-                                                              const Scenario& scenario,
-                                                              double control_rate_hz,
-                                                              std::string& error) {
+std::unique_ptr<InsertionRecording> InsertionRecording::begin(
+    const std::filesystem::path& folder, const Scenario& scenario,
+    const std::optional<vision::CameraCalibration>& calibration, double control_rate_hz,
+    std::string& error) {
     std::error_code ec;
     std::filesystem::create_directories(folder, ec);
     if (ec) {
@@ -37,6 +37,10 @@ std::unique_ptr<InsertionRecording> InsertionRecording::begin(const std::filesys
     setup.scenario_name = scenario.name;
     setup.scenario_json = writeScenario(scenario);
     setup.control_rate_hz = control_rate_hz;
+    if (calibration) {
+        setup.calibration_json = vision::calibrationToJson(*calibration);
+        setup.pixels_per_mm = calibration->px_per_mm;
+    }
     try {
         r->file_ = newSessionPath(folder, scenario.name);
         r->recorder_ = std::make_unique<Recorder>(r->file_, setup);

@@ -12,6 +12,7 @@
 #include "core/control/telemetry.h"
 #include "core/scenario/scenario.h"
 #include "core/session/session_event.h"
+#include "core/vision/calibration_file.h"
 
 namespace needlesteer {
 class Recorder;
@@ -32,11 +33,13 @@ public:
     // folder (~/.local/share/needlesteer/sessions).
     static std::filesystem::path defaultFolder();
 
-    // Creates the session file; nullopt with `error` when it cannot (the insertion then
-    // runs unrecorded and the console says so).
-    static std::unique_ptr<InsertionRecording> begin(const std::filesystem::path& folder,
-                                                     const Scenario& scenario,
-                                                     double control_rate_hz, std::string& error);
+    // Creates the session file, with the scenario and the camera calibration in force (and
+    // so the recorded frames' px/mm); nullopt with `error` when it cannot (the insertion
+    // then runs unrecorded and the console says so).
+    static std::unique_ptr<InsertionRecording> begin(
+        const std::filesystem::path& folder, const Scenario& scenario,
+        const std::optional<vision::CameraCalibration>& calibration, double control_rate_hz,
+        std::string& error);
     ~InsertionRecording();
 
     void telemetry(const std::vector<TelemetrySample>& batch);

@@ -22,6 +22,7 @@ void MainWindow::buildCamera() {
                                  .arg(c.px_per_mm, 0, 'f', 1)
                                  .arg(c.rms_error_mm, 0, 'f', 2);
         panel_->setCamera(text);
+        procedure_->setCameraCalibration(c);  // recorded with each insertion's session
         log_->log(LogLevel::Info, tr("Camera %1.").arg(text));
         if (banner_->currentKey() == QLatin1String("camera")) {
             banner_->dismiss();
@@ -29,7 +30,10 @@ void MainWindow::buildCamera() {
     });
     connect(
         camera_, &CameraPipeline::failed, this, [this](const QString& what, const QString& todo) {
-            panel_->setCamera(tr("not available"));
+            if (!camera_->isOpen()) {
+                panel_->setCamera(tr("not available"));
+                procedure_->setCameraCalibration(std::nullopt);
+            }  // else a refused new calibration: the one in force stays
             log_->log(LogLevel::Warning, what);
             banner_->show(NoticeBanner::Severity::Warning, QStringLiteral("camera"), what, todo);
         });

@@ -80,6 +80,10 @@ public:
 
     // Empty when the scenario can be planned; else why not (the strict loader's words).
     static QString scenarioProblem(const Scenario& scenario);
+    // The camera calibration in force (none without a camera): recorded with the session.
+    void setCameraCalibration(const std::optional<vision::CameraCalibration>& calibration) {
+        calibration_ = calibration;
+    }
     // What waits for the next insertion's session (tests).
     const OperatorJournal& journal() const { return journal_; }
 
@@ -141,6 +145,7 @@ private:
     std::unique_ptr<RigSession> rig_;
     std::unique_ptr<InsertionRecording> recording_;
     OperatorJournal journal_;  // clicks, edits and log lines between insertions
+    std::optional<vision::CameraCalibration> calibration_;
     std::filesystem::path session_folder_ = InsertionRecording::defaultFolder();
     RunState state_;
     std::optional<PlanOutcome> current_plan_;

@@ -17,7 +17,8 @@ double ProcedureController::sessionTime() const {
 
 void ProcedureController::beginRecording() {
     std::string error;
-    recording_ = InsertionRecording::begin(session_folder_, document_->scenario(), 1000.0, error);
+    recording_ = InsertionRecording::begin(session_folder_, document_->scenario(), calibration_,
+                                           1000.0, error);
     if (!recording_) {
         log(LogLevel::Warning,
             tr("This insertion is NOT recorded: %1").arg(QString::fromStdString(error)));

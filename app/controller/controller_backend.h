@@ -1,10 +1,12 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/controller/controller_options.h"
 #include "app/controller/event_log.h"
+#include "core/scenario/scenario.h"
 #include "hw/link/steering_backend.h"
 
 // A robot backend of the controller process: the steering control loop on its real-time
@@ -16,6 +18,9 @@ class ControllerBackend : public link::SteeringBackend {
     // Holds the motion, then stops the control thread and the robot (on exit).
     virtual void shutdown() = 0;
     virtual std::string description() const = 0;
+    // The scenario the rig was built from, recorded with each session; none for a real
+    // robot, which knows no phantom.
+    virtual std::optional<Scenario> scenario() const { return std::nullopt; }
 };
 
 // Builds the backend --robot names, its control loop running at --rate; nullptr with

@@ -23,6 +23,8 @@ cli::Arguments declare() {
         .option("robot", true, "robot backend: simulated (default)")
         .option("scenario", true, "scenario JSON the simulated rig is built from")
         .option("log", true, "append state changes and link events to this file")
+        .option("sessions", true, "record each insertion's session in this folder")
+        .option("no-record", false, "do not record sessions")
         .option("help", false, "show this help and exit");
     return a;
 }
@@ -32,9 +34,11 @@ cli::Arguments declare() {
 std::string controllerUsage() {
     return "Usage: needlesteer-controller [--listen ADDR:PORT] [--token-file FILE] [--rate HZ]\n"
            "                              [--robot NAME] [--scenario FILE] [--log FILE]\n"
+           "                              [--sessions DIR | --no-record]\n"
            "\n"
            "Runs the steering control loop over a robot backend and serves one console at a\n"
            "time over OpenIGTLink (docs/controller-protocol.md). State changes go to stderr.\n"
+           "Every insertion is recorded as a session (docs/session-format.md).\n"
            "\n"
            "Options:\n" +
            declare().help();
@@ -103,6 +107,14 @@ ControllerOptions parseControllerOptions(const std::vector<std::string>& args) {
         }
     }
     o.log_file = a.value("log");
+    o.sessions_dir = a.value("sessions");
+    o.record = !a.has("no-record");
+    if (o.sessions_dir && !o.record) {
+        throw cli::UsageError("--sessions and --no-record: expected one of them, not both");
+    }
+    if (o.sessions_dir && o.sessions_dir->empty()) {
+        throw cli::UsageError("--sessions: expected a folder, got an empty path");
+    }
     o.token_file = a.value("token-file");
     if (o.token_file) {
         o.token = readTokenFile(*o.token_file);

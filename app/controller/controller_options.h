@@ -17,6 +17,9 @@
 //   --scenario FILE      the scenario the simulated rig is built from (default: the
 //                        simulation defaults)
 //   --log FILE           append every state change and link event to FILE
+//   --sessions DIR       where each insertion's session is recorded (default: as the
+//                        console, $NEEDLESTEER_SESSION_DIR or ~/.local/share/needlesteer/sessions)
+//   --no-record          do not record sessions
 namespace needlesteer::controller {
 
 struct ControllerOptions {
@@ -28,6 +31,8 @@ struct ControllerOptions {
     std::optional<std::string> scenario_file;
     std::optional<Scenario> scenario;  // loaded from scenario_file
     std::optional<std::string> log_file;
+    std::optional<std::string> sessions_dir;  // nullopt: the default folder
+    bool record = true;
     bool help = false;
 };
 

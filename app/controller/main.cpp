@@ -1,5 +1,7 @@
 #include <csignal>
+#include <filesystem>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -7,6 +9,7 @@
 #include "app/controller/controller_backend.h"
 #include "app/controller/controller_options.h"
 #include "app/controller/event_log.h"
+#include "app/controller/recording_backend.h"
 #include "hw/link/controller_server.h"
 
 // `needlesteer-controller`: the steering control of section V as its own process, on the
@@ -55,18 +58,39 @@ int main(int argc, char** argv) {
     }
     installSignalHandlers();
 
-    auto backend = controller::makeBackend(options, log, error);
+    std::unique_ptr<controller::ControllerBackend> backend =
+        controller::makeBackend(options, log, error);
     if (!backend) {
         log.write("cannot start the robot backend: " + error);
         return 1;
     }
     log.write("robot backend: " + backend->description());
+    controller::RecordingBackend* recording = nullptr;
+    if (options.record) {
+        controller::RecordingSettings settings;
+        settings.folder = options.sessions_dir ? std::filesystem::path(*options.sessions_dir)
+                                               : controller::RecordingBackend::defaultFolder();
+        settings.scenario = backend->scenario();
+        settings.control_rate_hz = options.rate_hz;
+        log.write("sessions are recorded in " + settings.folder.string());
+        auto wrapped =
+            std::make_unique<controller::RecordingBackend>(std::move(backend), settings, log);
+        recording = wrapped.get();
+        backend = std::move(wrapped);
+    } else {
+        log.write("sessions are not recorded (--no-record)");
+    }
 
     link::ControllerServerConfig config;
     config.listen = options.listen;
     config.service.token = options.token;
     link::ControllerServer server(*backend, config);
-    server.setEventSink([&log](const std::string& line) { log.write(line); });
+    server.setEventSink([&log, recording](const std::string& line) {
+        log.write(line);
+        if (recording != nullptr) {
+            recording->note(line);
+        }
+    });
     if (!server.open(error)) {
         log.write(error);
         backend->shutdown();

@@ -136,6 +136,8 @@ class SimulatedBackend : public ControllerBackend {
         return text;
     }
 
+    std::optional<Scenario> scenario() const override { return scenario_; }
+
     link::ControllerLimits limits() const override { return limits_; }
 
     bool loadSchedule(const DutyCycleSchedule& schedule, std::string&) override {

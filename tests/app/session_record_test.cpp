@@ -73,10 +73,12 @@ TEST_F(SessionRecordTest, ClicksEditsAndLogLinesBeforeAndDuringTheInsertionAreIn
     const std::size_t kept = window->procedure()->journal().size();
     EXPECT_GE(kept, 10U);  // 4 clicks, 6 edits, and the log lines since the console opened
 
+    QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
     window->action("plan")->trigger();
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
     window->action("start")->trigger();
     ASSERT_EQ(window->procedure()->phase(), RunPhase::Inserting);
+    ASSERT_TRUE(window->camera()->isOpen());
     EXPECT_EQ(window->procedure()->journal().size(), 0U) << "the journal went into the session";
     // During the insertion: a press with the tip tool (a correction) at session time > 0.
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->digest().latest() &&
@@ -93,6 +95,11 @@ TEST_F(SessionRecordTest, ClicksEditsAndLogLinesBeforeAndDuringTheInsertionAreIn
     const auto files = listSessionFiles(sessions);
     ASSERT_EQ(files.size(), 1U);
     SessionReader session(files.front());
+    // The calibration in force is in the session, and with it the frames' scale.
+    ASSERT_TRUE(window->camera()->calibration());
+    EXPECT_EQ(session.info().pixels_per_mm, window->camera()->calibration()->px_per_mm);
+    EXPECT_GT(session.info().pixels_per_mm, 1.0);
+    EXPECT_NE(session.info().calibration_json.find("px_per_mm"), std::string::npos);
     std::map<std::string, int> clicks_before;  // tool -> presses before the start
     std::vector<std::string> edits_before;
     int logs_before = 0, logs_during = 0, tip_clicks_during = 0;

@@ -6,8 +6,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <filesystem>
 #include <optional>
 #include <regex>
 #include <string>
@@ -20,7 +22,19 @@ namespace needlesteer::controller::testing {
 
 class ControllerProcess {
   public:
+    // Without --sessions or --no-record in `args`, the child records into a scratch folder
+    // of its own (sessionsDir()), removed with the helper, never into the user's.
     explicit ControllerProcess(const std::vector<std::string>& args) {
+        std::vector<std::string> all = args;
+        if (std::find(args.begin(), args.end(), "--sessions") == args.end() &&
+            std::find(args.begin(), args.end(), "--no-record") == args.end()) {
+            static int count = 0;
+            scratch_ = std::filesystem::temp_directory_path() /
+                       ("needlesteer-controller-sessions-" + std::to_string(::getpid()) + "-" +
+                        std::to_string(++count));
+            all.push_back("--sessions");
+            all.push_back(scratch_.string());
+        }
         int pipe_fds[2];
         if (::pipe(pipe_fds) != 0) {
             return;
@@ -33,7 +47,7 @@ class ControllerProcess {
             std::vector<char*> argv;
             std::string exe = NEEDLESTEER_CONTROLLER_EXE;
             argv.push_back(exe.data());
-            std::vector<std::string> copy = args;
+            std::vector<std::string> copy = all;
             for (auto& a : copy) {
                 argv.push_back(a.data());
             }
@@ -54,7 +68,14 @@ class ControllerProcess {
         if (err_fd_ >= 0) {
             ::close(err_fd_);
         }
+        if (!scratch_.empty()) {
+            std::error_code ec;
+            std::filesystem::remove_all(scratch_, ec);
+        }
     }
+
+    // The scratch sessions folder (empty when the test chose its own).
+    const std::filesystem::path& sessionsDir() const { return scratch_; }
     ControllerProcess(const ControllerProcess&) = delete;
     ControllerProcess& operator=(const ControllerProcess&) = delete;
 
@@ -132,6 +153,7 @@ class ControllerProcess {
         return true;
     }
 
+    std::filesystem::path scratch_;
     pid_t pid_ = -1;
     int err_fd_ = -1;
     std::optional<int> exit_code_;

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <thread>
 
+#include "core/session/session_files.h"
+#include "core/session/session_reader.h"
 #include "hw/link/remote_rig.h"
 #include "tests/app_controller/controller_process.h"
 
@@ -51,6 +53,7 @@ TEST(ControllerProcess, BadOptionsExitTwoWithOneLineNamingTheOption) {
         {{"--robot", "kuka"}, "--robot kuka: unknown backend"},
         {{"--token-file", "/nonexistent/token"}, "no such file"},
         {{"--frobnicate"}, "unknown option --frobnicate"},
+        {{"--no-record", "--sessions", "/tmp/x"}, "expected one of them, not both"},
     };
     for (const Case& c : cases) {
         ControllerProcess process(c.args);
@@ -159,6 +162,44 @@ TEST(ControllerProcess, SigtermHoldsTheMotionTellsTheConsoleAndExitsZero) {
                              std::istreambuf_iterator<char>());
     EXPECT_NE(logged.find("exiting on SIGTERM"), std::string::npos);
     std::remove(log.c_str());
+}
+
+// The controller's own recording (issue 7) survives its death: killed with SIGKILL mid-
+// insertion, the session is readable up to its last batch and marked interrupted; a
+// SIGTERM ends it cleanly, complete, with the link's event lines in it.
+TEST(ControllerProcess, ItsSessionSurvivesSigkillAndEndsCompleteOnSigterm) {
+    for (const int signal : {SIGKILL, SIGTERM}) {
+        ControllerProcess controller({"--listen", "127.0.0.1:0"});
+        const int port = startedPort(controller);
+        ASSERT_GT(port, 0);
+        link::RemoteRig rig(link::RemoteRigConfig{{"127.0.0.1", port}, ""});
+        std::string error;
+        ASSERT_TRUE(rig.connect(error)) << error;
+        ASSERT_TRUE(rig.start(straight(100.0), error, 5.0)) << error;
+        ASSERT_TRUE(controller.waitForLine("recording the session to", 5.0))
+            << controller.allOutput();
+        std::this_thread::sleep_for(std::chrono::milliseconds(1500));  // past the first batches
+        ::kill(controller.pid(), signal);
+        ASSERT_TRUE(controller.waitForExit(20.0)) << controller.allOutput();
+
+        const auto files = listSessionFiles(controller.sessionsDir());
+        ASSERT_EQ(files.size(), 1U) << controller.allOutput();
+        SessionReader session(files.front());
+        EXPECT_EQ(session.info().source, "controller");
+        // At least the first second of 1 kHz telemetry (batches commit every 0.5 s).
+        EXPECT_GT(session.telemetryCount(), 900U) << "signal " << signal;
+        int logs = 0;
+        for (const SessionEvent& e : session.events()) {
+            logs += e.kind == EventKind::Log ? 1 : 0;
+        }
+        if (signal == SIGKILL) {
+            EXPECT_EQ(session.info().state, SessionState::Interrupted);
+        } else {
+            EXPECT_EQ(session.info().state, SessionState::Complete);
+            EXPECT_EQ(session.info().end_reason, "controller exit");
+            EXPECT_GE(logs, 1) << "the link's state changes are in the session";
+        }
+    }
 }
 
 }  // namespace

@@ -12,6 +12,8 @@
 #include "core/planning/arc_rrt_planner.h"
 #include "core/planning/reference_selector.h"
 #include "core/scenario/scenario_loader.h"
+#include "core/session/session_files.h"
+#include "core/session/session_reader.h"
 #include "hw/link/remote_rig.h"
 #include "hw/robot/robot.h"
 #include "hw/robot/simulated_rig.h"
@@ -104,6 +106,36 @@ TEST(ControllerEndToEnd, ARemoteInsertionReachesTheSameFinalErrorAsInProcess) {
         std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
     EXPECT_TRUE(rig.insertionComplete());  // STATUS Controller FINISHED reached the console
+
+    // The controller recorded the insertion by itself (issue 7): one complete session with
+    // the console's schedule, the start and end, and every control cycle up to the end.
+    const auto saved =
+        controller.waitForLine(R"(session saved: (.*) \((\d+) samples, (\d+) dropped\))", 10.0);
+    ASSERT_TRUE(saved) << controller.allOutput();
+    EXPECT_EQ((*saved)[3].str(), "0");
+    const auto files = listSessionFiles(controller.sessionsDir());
+    ASSERT_EQ(files.size(), 1U);
+    SessionReader session(files.front());
+    EXPECT_EQ(session.info().state, SessionState::Complete);
+    EXPECT_EQ(session.info().source, "controller");
+    EXPECT_EQ(session.info().scenario_name, scenario.name);
+    EXPECT_EQ(session.info().end_reason, "plan_complete");
+    EXPECT_EQ(session.telemetryCount(), std::stoull((*saved)[2].str()));
+    // The insertion at 1 kHz: at least one sample per millisecond of its simulated length.
+    const SessionSummary summary = session.summary();
+    EXPECT_GT(static_cast<double>(session.telemetryCount()), 0.9 * summary.duration_s * 1000.0);
+    int starts = 0, plans = 0, stops = 0;
+    for (const SessionEvent& e : session.events()) {
+        starts += e.kind == EventKind::Start ? 1 : 0;
+        plans += e.kind == EventKind::Plan ? 1 : 0;
+        stops += e.kind == EventKind::Stop ? 1 : 0;
+    }
+    EXPECT_EQ(starts, 1);
+    EXPECT_EQ(plans, 1);  // the schedule the console loaded before the start
+    EXPECT_EQ(stops, 1);
+    const auto last = session.telemetryAt(summary.end_s);
+    ASSERT_TRUE(last);
+    EXPECT_NEAR(last->insertion_depth_mm, local.depth_mm, 0.1);
 }
 
 }  // namespace
