@@ -45,6 +45,10 @@ int main(int argc, char** argv) {
         options = console::parseConsoleOptions(args);
         config = options.config_file ? console::loadRigConfigFile(*options.config_file)
                                      : console::defaultRigConfig();
+        if (options.controller_address) {
+            config.robot.backend = console::RobotBackend::Remote;
+            config.robot.controller_address = *options.controller_address;
+        }
     } catch (const needlesteer::cli::UsageError& e) {
         std::cerr << "needlesteer: " << e.what() << "\n";
         return 2;

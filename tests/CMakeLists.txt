@@ -56,6 +56,9 @@ needlesteer_test_folder(app/cli app needlesteer_app GTest::gtest_main)
 if(TARGET needlesteer-controller)
     needlesteer_test_folder(app_controller unit needlesteer_hw GTest::gtest_main)
     add_dependencies(test_app_controller needlesteer-controller)
+    add_dependencies(test_app needlesteer-controller)  # tests/app/remote_console_test.cpp
+    target_compile_definitions(test_app PRIVATE
+        NEEDLESTEER_CONTROLLER_EXE="$<TARGET_FILE:needlesteer-controller>")
     target_compile_definitions(test_app_controller PRIVATE
         NEEDLESTEER_CONTROLLER_EXE="$<TARGET_FILE:needlesteer-controller>")
 endif()

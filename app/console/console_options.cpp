@@ -1,6 +1,7 @@
 #include "app/console/console_options.h"
 
 #include "app/cli/arguments.h"
+#include "hw/link/endpoint.h"
 
 namespace needlesteer::console {
 
@@ -8,7 +9,8 @@ ConsoleOptions parseConsoleOptions(const std::vector<std::string>& args) {
     cli::Arguments parser;
     parser.option("config", true, "rig configuration file (needlesteer.rig/1)")
         .option("screenshot", true, "perform a simulated insertion, save a PNG, quit")
-        .option("screenshot-depth", true, "insertion depth of the picture, mm (default 40)");
+        .option("screenshot-depth", true, "insertion depth of the picture, mm (default 40)")
+        .option("controller", true, "ADDR:PORT of a needlesteer-controller to drive");
     parser.parse(args);
     ConsoleOptions options;
     options.config_file = parser.value("config");
@@ -24,6 +26,14 @@ ConsoleOptions parseConsoleOptions(const std::vector<std::string>& args) {
     options.screenshot_depth_mm = parser.number("screenshot-depth", options.screenshot_depth_mm);
     if (!(options.screenshot_depth_mm > 0.0)) {
         throw cli::UsageError("--screenshot-depth: expected a depth in mm > 0");
+    }
+    if (const auto address = parser.value("controller")) {
+        std::string error;
+        const auto endpoint = link::parseEndpoint(*address, error);
+        if (!endpoint) {
+            throw cli::UsageError("--controller: " + error);
+        }
+        options.controller_address = endpoint->toString();  // with the default port if none
     }
     const auto& positional = parser.positional();
     if (positional.size() > 1) {

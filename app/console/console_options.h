@@ -13,6 +13,9 @@ struct ConsoleOptions {
     // --screenshot FILE [--screenshot-depth MM]: insert, save a picture, quit (screenshot_run.h)
     std::optional<std::string> screenshot_file;
     double screenshot_depth_mm = 40.0;
+    // --controller ADDR:PORT: drive a needlesteer-controller there (robot.backend "remote"),
+    // whatever the configuration says.
+    std::optional<std::string> controller_address;
 };
 
 // Throws cli::UsageError (message names the option and what was expected).

@@ -3,6 +3,8 @@
 #include <QFile>
 
 #include "app/console/arc_rrt_backend.h"
+#include "app/console/remote_rig_session.h"
+#include "hw/link/token_file.h"
 #include "app/console/simulated_rig_session.h"
 
 namespace needlesteer::console {
@@ -30,16 +32,33 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
                     : QObject::tr("Simulated rig, real-time loop %1 Hz").arg(config.control_loop.rate_hz);
             break;
         case RobotBackend::Remote: {
-            // The remote controller link (issue 8) is not wired into the console yet: say so
-            // at Start instead of pretending to drive a robot.
+            // needlesteer-controller on the computer wired to the robot (issue 8): the link
+            // connects now and stays connected; each Start drives the controller through it.
+            link::RemoteRigConfig link_config;
+            std::string error;
+            const auto endpoint = link::parseEndpoint(config.robot.controller_address, error);
+            if (endpoint) {
+                link_config.endpoint = *endpoint;
+            } else {
+                parts.warnings.push_back(QObject::tr("robot.controller_address: %1")
+                                             .arg(QString::fromStdString(error)));
+            }
+            if (!config.robot.controller_token_file.empty()) {
+                if (const auto token = link::readTokenFile(config.robot.controller_token_file, error)) {
+                    link_config.token = *token;
+                } else {
+                    parts.warnings.push_back(QObject::tr("robot.controller_token_file: %1 (the "
+                                                         "controller will refuse the console)")
+                                                 .arg(QString::fromStdString(error)));
+                }
+            }
+            parts.link = std::make_shared<ControllerLink>(link_config);
+            const std::shared_ptr<link::RemoteRig> rig = parts.link->rig();
             const std::string address = config.robot.controller_address;
-            parts.rig_factory = [address](const Scenario&, std::string& error) -> std::unique_ptr<RigSession> {
-                error = "the remote controller backend (" + address +
-                        ") is not available in this console yet; set robot.backend to \"simulated\"";
-                return nullptr;
+            parts.rig_factory = [rig, address](const Scenario&, std::string&) -> std::unique_ptr<RigSession> {
+                return std::make_unique<RemoteRigSession>(rig, address);
             };
-            parts.rig_summary = QObject::tr("Remote controller %1 (not available)")
-                                    .arg(QString::fromStdString(address));
+            parts.rig_summary = QObject::tr("Remote controller %1").arg(QString::fromStdString(address));
             break;
         }
     }

@@ -4,6 +4,7 @@
 
 #include <QString>
 
+#include "app/console/controller_link.h"
 #include "app/console/plan_types.h"
 #include "app/console/procedure_controller.h"
 #include "app/console/rig_config.h"
@@ -21,6 +22,10 @@ struct ConsoleParts {
     QString rig_summary;  // one line for the status bar
     // The simulated world the simulated camera shows (null on a real rig).
     std::shared_ptr<SimulatedWorldHub> world;
+    // The link to a remote controller (robot.backend "remote"; null in-process).
+    std::shared_ptr<ControllerLink> link;
+    // What went wrong while composing that the operator must read (the log shows it).
+    std::vector<QString> warnings;
 };
 
 // The console on the rig `config` describes (the simulated rig by default).

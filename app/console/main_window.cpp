@@ -53,6 +53,10 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     } else {
         log_->log(LogLevel::Info, tr("Rig configuration: %1.").arg(parts_.config_path));
     }
+    for (const QString& warning : parts_.warnings) {
+        log_->log(LogLevel::Warning, warning);
+    }
+    connectControllerLink();
     loadDefaultScenario();  // opens the camera on the example's phantom
     restoreLayout();
     updateRunControls();
@@ -115,6 +119,27 @@ void MainWindow::buildDocks() {
     resizeDocks({procedure_dock, errors_dock}, {300, 420}, Qt::Vertical);
     resizeDocks({dc_dock}, {210}, Qt::Vertical);
     resizeDocks({dc_dock, log_dock}, {700, 500}, Qt::Horizontal);
+}
+
+// The link to a remote controller (issue 8): its state and latency in the panel, and each
+// change of state in the log.
+void MainWindow::connectControllerLink() {
+    if (!parts_.link) {
+        panel_->setLink(tr("none: the rig runs in this process"));
+        return;
+    }
+    panel_->setLink(parts_.link->describe());
+    connect(parts_.link.get(), &ControllerLink::stateChanged, this,
+            [this](link::LinkState state, const QString& description) {
+                panel_->setLink(description);
+                if (state == link_state_) {
+                    return;
+                }
+                link_state_ = state;
+                log_->log(state == link::LinkState::Connected ? LogLevel::Info : LogLevel::Warning,
+                          tr("Link to the controller at %1: %2.")
+                              .arg(parts_.link->address(), description));
+            });
 }
 
 // Every click, tool edit and log line goes into the session record (issue 7): into the

@@ -57,6 +57,7 @@ public:
     QAction* action(const QString& name) const;  // by object name: "plan", "start", "stop"...
     QToolButton* stopButton() const { return stop_button_; }
     CameraPipeline* camera() const { return camera_; }
+    ControllerLink* controllerLink() const { return parts_.link.get(); }
     // Tools > Calibrate camera: the wizard, non-modal to the procedure (the camera keeps
     // running). Returns the open wizard (the same one while it is open).
     widgets::CalibrationWizard* showCalibrationWizard();
@@ -74,6 +75,7 @@ private:
     void buildToolBars();
     void connectProcedure();
     void connectSessionRecord();
+    void connectControllerLink();
     void updateRunControls();
     void onPhaseChanged(RunPhase phase, const QString& detail);
     void onPlanChanged();
@@ -125,6 +127,7 @@ private:
     QLabel* cursor_label_ = nullptr;
     QLabel* tool_label_ = nullptr;
     QTimer frame_timer_;
+    link::LinkState link_state_ = link::LinkState::Disconnected;  // last logged
     bool plots_dirty_ = false;
     std::uint64_t frame_count_ = 0;
     RunPhase last_phase_ = RunPhase::Editing;

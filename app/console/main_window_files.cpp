@@ -209,7 +209,17 @@ void MainWindow::showSettings() {
     auto* dialog = new SettingsDialog(*parts_.config, parts_.config_path, this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
     connect(dialog, &SettingsDialog::applied, this, [this](const RigConfig& config, const QString& path) {
+        const bool rig_changed = config.robot.backend != parts_.config->robot.backend ||
+                                 config.robot.controller_address !=
+                                     parts_.config->robot.controller_address ||
+                                 config.robot.controller_token_file !=
+                                     parts_.config->robot.controller_token_file;
         *parts_.config = config;  // the next Start builds the rig from it
+        if (rig_changed) {
+            log_->log(LogLevel::Warning,
+                      tr("The robot backend and the controller link are chosen when the console "
+                         "starts: restart the console to use the new ones."));
+        }
         if (!path.isEmpty()) {
             parts_.config_path = path;
         }

@@ -396,6 +396,7 @@ void ProcedureController::tick() {
     }
     checkStalePlan();
     checkCameraStall();
+    checkRigLink();
     if (state_.phase() == RunPhase::Inserting && rig_->insertionComplete()) {
         state_.finished();
         const auto d = distanceToTarget();

@@ -162,6 +162,7 @@ private:
     static constexpr double kStaleLookaheadMm = 8.0;
     bool automatic_tracking_ = false;
     void checkCameraStall();
+    void checkRigLink();  // procedure_safety.cpp
     QElapsedTimer since_last_frame_;
     bool frames_this_insertion_ = false;
     ReplanTrigger trigger_;

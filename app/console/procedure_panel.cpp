@@ -81,6 +81,7 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
     addRow(g3, QStringLiteral("jitter"), tr("Wake-up late p99 / max"));
     addRow(g3, QStringLiteral("work"), tr("Cycle work p99"));
     addRow(g3, QStringLiteral("gui"), tr("View render median / GUI latency p99"));
+    addRow(g3, QStringLiteral("link"), tr("Link to the controller"));
     layout->addWidget(loop);
 
     auto* camera = new QGroupBox(tr("Camera"), this);
@@ -170,6 +171,14 @@ void ProcedurePanel::setPlanSummary(const QString& summary) {
 void ProcedurePanel::setDiagnostics(double render_ms, double gui_latency_p99_ms) {
     findChild<QLabel*>(QStringLiteral("gui"))
         ->setText(tr("%1 / %2 ms").arg(number(render_ms, 1), number(gui_latency_p99_ms, 1)));
+}
+
+void ProcedurePanel::setLink(const QString& text) {
+    findChild<QLabel*>(QStringLiteral("link"))->setText(text);
+}
+
+QString ProcedurePanel::linkText() const {
+    return findChild<QLabel*>(QStringLiteral("link"))->text();
 }
 
 void ProcedurePanel::setCamera(const QString& source) {

@@ -29,6 +29,9 @@ public:
     void setLoopStatistics(const TelemetryLoopStats& stats, double nominal_rate_hz);
     void setPlanSummary(const QString& summary);
     void setDiagnostics(double render_ms, double gui_latency_p99_ms);
+    // The link to a remote controller: "connected, 0.4 ms", "down: ..."; in-process: said so.
+    void setLink(const QString& text);
+    QString linkText() const;
     void clearTelemetry();
     // The camera: which source and calibration, its measured rate and the time to rectify
     // and track a frame, and what the tracker is doing.

@@ -63,4 +63,35 @@ void ProcedureController::raiseFault(const QString& what, const QString& todo) {
     setPhase(tr("Fault: %1 %2").arg(what, todo));
 }
 
+// A remote rig (issue 8): its refusals go to the log; a link that goes silent or drops
+// during the insertion pauses it, as the controller itself does (it holds the needle after
+// 0.5 s without a valid message and resumes only on an explicit resume).
+void ProcedureController::checkRigLink() {
+    if (!rig_) {
+        return;
+    }
+    for (const std::string& notice : rig_->takeNotices()) {
+        log(LogLevel::Warning, QString::fromStdString(notice));
+    }
+    if (state_.phase() != RunPhase::Inserting) {
+        return;
+    }
+    const std::optional<std::string> problem = rig_->linkProblem();
+    if (!problem) {
+        return;
+    }
+    rig_->pause();  // queued: reaches the controller if the link comes back first
+    state_.pause();
+    const QString what = QString::fromStdString(*problem);
+    log(LogLevel::Error, tr("PAUSED: %1.").arg(what));
+    if (recording_) {
+        recording_->event(faultEvent(sessionTime(), "link_lost", "paused: " + *problem));
+    }
+    emit notice(Severity::Fault, QStringLiteral("link"),
+                tr("Paused: %1. The controller holds the needle by itself.").arg(what),
+                tr("Check the controller computer and the network; the console reconnects by "
+                   "itself (Procedure panel, Link). Once it is connected, Resume continues."));
+    setPhase(tr("Paused: the link to the controller is down."));
+}
+
 }  // namespace needlesteer::console

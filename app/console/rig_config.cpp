@@ -187,6 +187,7 @@ void readRobot(const Json& j, const std::string& source, RobotSettings& s) {
     s.backend = static_cast<RobotBackend>(
         r.choice("backend", static_cast<std::size_t>(s.backend), kBackends));
     s.controller_address = r.string("controller_address", s.controller_address);
+    s.controller_token_file = r.string("controller_token_file", s.controller_token_file);
     s.simulation_speed = r.number("simulation_speed", s.simulation_speed, 1.0, 100.0);
     r.finish();
     checkAddress(r, "robot.controller_address", s.controller_address);
@@ -318,6 +319,7 @@ std::string writeRigConfig(const RigConfig& c) {
                    {"tip_tracking", kTrackings[static_cast<std::size_t>(c.camera.tip_tracking)]}};
     j["robot"] = {{"backend", kBackends[static_cast<std::size_t>(c.robot.backend)]},
                   {"controller_address", c.robot.controller_address},
+                  {"controller_token_file", c.robot.controller_token_file},
                   {"simulation_speed", c.robot.simulation_speed}};
     j["needle_holder"] = {{"translation_mm", c.needle_holder.translation_mm},
                           {"rotation_deg", c.needle_holder.rotation_deg}};

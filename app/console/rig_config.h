@@ -31,6 +31,7 @@ struct CameraSettings {
 struct RobotSettings {
     RobotBackend backend = RobotBackend::Simulated;
     std::string controller_address = "127.0.0.1:18944";  // needlesteer-controller (OpenIGTLink)
+    std::string controller_token_file;  // the link's shared secret; empty: none (loopback)
     // Simulated rig only: 1 runs the control loop in real time on the real-time loop thread;
     // above 1 the same control cycle runs in simulated time, that many times faster than
     // the wall clock (demonstrations, tests). A real rig always runs in real time.

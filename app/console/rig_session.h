@@ -43,6 +43,13 @@ public:
     // The simulated world as the camera shows it: what an operator looking at the image
     // would click. Empty on a real rig. Never fed to the controller or the planner.
     virtual std::optional<Configuration> observedTip() const { return std::nullopt; }
+
+    // A rig on another computer: what is wrong with the link to it (none while it is
+    // heard, and always none in-process). The remote controller holds the needle by itself
+    // when the link goes silent; the console pauses too and says so.
+    virtual std::optional<std::string> linkProblem() const { return std::nullopt; }
+    // Refusals and other words from the rig since the last call, for the log.
+    virtual std::vector<std::string> takeNotices() { return {}; }
 };
 
 }  // namespace needlesteer::console

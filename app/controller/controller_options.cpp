@@ -1,17 +1,13 @@
 #include "app/controller/controller_options.h"
 
-#include <sys/stat.h>
-
-#include <fstream>
-
 #include "app/cli/arguments.h"
 #include "core/scenario/scenario_loader.h"
+#include "hw/link/token_file.h"
 
 namespace needlesteer::controller {
 
 namespace {
 
-constexpr std::size_t kMinTokenLength = 16;
 constexpr double kMinRateHz = 100.0;   // the duty-cycle FSM needs ms-scale steps
 constexpr double kMaxRateHz = 4000.0;  // beyond what the Viper's servo interface takes
 
@@ -45,26 +41,12 @@ std::string controllerUsage() {
 }
 
 std::string readTokenFile(const std::string& path) {
-    struct stat info {};
-    if (::stat(path.c_str(), &info) != 0) {
-        throw cli::UsageError("--token-file " + path + ": no such file");
+    std::string error;
+    const auto token = link::readTokenFile(path, error);
+    if (!token) {
+        throw cli::UsageError("--token-file " + error);
     }
-    if ((info.st_mode & (S_IRWXG | S_IRWXO)) != 0) {
-        throw cli::UsageError("--token-file " + path +
-                              ": readable by others; expected owner-only access (chmod 600)");
-    }
-    std::ifstream in(path);
-    std::string token;
-    std::getline(in, token);
-    const auto first = token.find_first_not_of(" \t\r\n");
-    const auto last = token.find_last_not_of(" \t\r\n");
-    token = first == std::string::npos ? "" : token.substr(first, last - first + 1);
-    if (token.size() < kMinTokenLength) {
-        throw cli::UsageError("--token-file " + path + ": the token has " +
-                              std::to_string(token.size()) + " characters; expected at least " +
-                              std::to_string(kMinTokenLength) + " on its first line");
-    }
-    return token;
+    return *token;
 }
 
 ControllerOptions parseControllerOptions(const std::vector<std::string>& args) {

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "app/cli/arguments.h"
+#include "app/console/console_options.h"
 #include "app/console/rig_config.h"
 
 namespace needlesteer::console {
@@ -57,6 +59,7 @@ TEST(RigConfig, WritingThenReadingGivesTheSameConfiguration) {
     c.camera.tip_tracking = TipTracking::Automatic;
     c.robot.backend = RobotBackend::Remote;
     c.robot.controller_address = "10.0.0.7:18944";
+    c.robot.controller_token_file = "/etc/needlesteer/token";
     c.needle_holder.translation_mm = {1.5, -2.0, 101.25};
     c.needle_holder.rotation_deg = {0.5, 0.0, -90.0};
     c.insertion_pid.tilt = {15.0, 56.25, 0.0};
@@ -69,6 +72,7 @@ TEST(RigConfig, WritingThenReadingGivesTheSameConfiguration) {
     const RigConfig back = parseRigConfig(text, "round-trip");
     EXPECT_EQ(writeRigConfig(back), text);
     EXPECT_EQ(back.camera.device, "/dev/video2");
+    EXPECT_EQ(back.robot.controller_token_file, "/etc/needlesteer/token");
     EXPECT_EQ(back.needle_holder.translation_mm[2], 101.25);
     EXPECT_EQ(back.insertion_pid.tilt.ki, 56.25);
     EXPECT_EQ(back.insertion_pid.lateral.kd, 0.5);
@@ -119,6 +123,22 @@ TEST(RigConfig, AMissingFileIsAnErrorNamingIt) {
         FAIL() << "accepted a missing file";
     } catch (const RigConfigError& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/rig.json"), std::string::npos);
+    }
+}
+
+TEST(ConsoleOptions, ControllerTakesAnAddressAndRefusesAnythingElse) {
+    EXPECT_FALSE(parseConsoleOptions({}).controller_address);
+    EXPECT_EQ(*parseConsoleOptions({"--controller", "10.0.0.7:18944"}).controller_address,
+              "10.0.0.7:18944");
+    EXPECT_EQ(*parseConsoleOptions({"--controller", "10.0.0.7"}).controller_address,
+              "10.0.0.7:18944");  // the protocol's default port
+    for (const char* bad : {"10.0.0.7:99999", "a:b:c", ""}) {
+        try {
+            parseConsoleOptions({"--controller", bad});
+            ADD_FAILURE() << "accepted --controller " << bad;
+        } catch (const cli::UsageError& e) {
+            EXPECT_EQ(std::string(e.what()).rfind("--controller: ", 0), 0U) << e.what();
+        }
     }
 }
 
