@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
             config.robot.backend = console::RobotBackend::Remote;
             config.robot.controller_address = *options.controller_address;
         }
+        if (options.slicer_listen) {
+            config.slicer.listen = *options.slicer_listen;
+        }
     } catch (const needlesteer::cli::UsageError& e) {
         std::cerr << "needlesteer: " << e.what() << "\n";
         return 2;

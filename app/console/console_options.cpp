@@ -10,7 +10,8 @@ ConsoleOptions parseConsoleOptions(const std::vector<std::string>& args) {
     parser.option("config", true, "rig configuration file (needlesteer.rig/1)")
         .option("screenshot", true, "perform a simulated insertion, save a PNG, quit")
         .option("screenshot-depth", true, "insertion depth of the picture, mm (default 40)")
-        .option("controller", true, "ADDR:PORT of a needlesteer-controller to drive");
+        .option("controller", true, "ADDR:PORT of a needlesteer-controller to drive")
+        .option("slicer", true, "ADDR:PORT to serve 3D Slicer's OpenIGTLinkIF on (e.g. 127.0.0.1:18945)");
     parser.parse(args);
     ConsoleOptions options;
     options.config_file = parser.value("config");
@@ -34,6 +35,14 @@ ConsoleOptions parseConsoleOptions(const std::vector<std::string>& args) {
             throw cli::UsageError("--controller: " + error);
         }
         options.controller_address = endpoint->toString();  // with the default port if none
+    }
+    if (const auto listen = parser.value("slicer")) {
+        std::string error;
+        const auto endpoint = link::parseEndpoint(*listen, error);
+        if (!endpoint) {
+            throw cli::UsageError("--slicer: " + error);
+        }
+        options.slicer_listen = endpoint->toString();
     }
     const auto& positional = parser.positional();
     if (positional.size() > 1) {

@@ -16,6 +16,8 @@ struct ConsoleOptions {
     // --controller ADDR:PORT: drive a needlesteer-controller there (robot.backend "remote"),
     // whatever the configuration says.
     std::optional<std::string> controller_address;
+    // --slicer ADDR:PORT: serve 3D Slicer there (slicer.listen), whatever the configuration says.
+    std::optional<std::string> slicer_listen;
 };
 
 // Throws cli::UsageError (message names the option and what was expected).

@@ -57,6 +57,7 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
         log_->log(LogLevel::Warning, warning);
     }
     connectControllerLink();
+    buildSlicer();
     loadDefaultScenario();  // opens the camera on the example's phantom
     restoreLayout();
     updateRunControls();
@@ -258,6 +259,10 @@ void MainWindow::onFrame() {
         view_->setPredictedTip(Configuration{{latest->model_tip_x_mm, latest->model_tip_y_mm},
                                              latest->model_tip_angle_rad});
         view_->setNeedleTrace(procedure_->digest().modelTrace());
+        if (slicer_) {
+            slicer_->publishTip(Configuration{{latest->model_tip_x_mm, latest->model_tip_y_mm},
+                                              latest->model_tip_angle_rad});
+        }
     }
     // The view repaints at up to 30 Hz; plots and numbers at 10 Hz, which is as fast as an
     // operator reads them and a third of the drawing cost.
@@ -277,6 +282,7 @@ void MainWindow::onFrame() {
     }
     panel_->setCounts(procedure_->replans(), procedure_->tipUpdates());
     panel_->setDiagnostics(view_->medianPaintMs(), probe_->latencyP99Ms());
+    updateSlicerPanel();
     if (camera_->isOpen()) {
         panel_->setCameraRate(camera_->measuredFps(), camera_->lastProcessingMs());
     }

@@ -15,6 +15,7 @@
 #include "app/console/notice_banner.h"
 #include "app/console/procedure_controller.h"
 #include "app/console/procedure_panel.h"
+#include "hw/link/slicer_server.h"
 #include "widgets/common/scenario_document.h"
 #include "widgets/calibration/calibration_wizard.h"
 #include "widgets/plots/procedure_plots.h"
@@ -57,6 +58,7 @@ public:
     QAction* action(const QString& name) const;  // by object name: "plan", "start", "stop"...
     QToolButton* stopButton() const { return stop_button_; }
     CameraPipeline* camera() const { return camera_; }
+    link::SlicerServer* slicerServer() const { return slicer_.get(); }
     ControllerLink* controllerLink() const { return parts_.link.get(); }
     // Tools > Calibrate camera: the wizard, non-modal to the procedure (the camera keeps
     // running). Returns the open wizard (the same one while it is open).
@@ -82,6 +84,10 @@ private:
     void onTelemetry(const std::vector<TelemetrySample>& batch);
     void onFrame();
     void buildCamera();
+    void buildSlicer();  // main_window_slicer.cpp
+    void publishSlicerTarget();
+    void publishSlicerFrame(const ProcessedFrame& frame);
+    void updateSlicerPanel();
     void onCameraFrame(const ProcessedFrame& frame);
     void updateCameraForPhase(RunPhase phase);
     void applyCalibration(const QString& file, const vision::CameraCalibration& calibration,
@@ -127,6 +133,9 @@ private:
     QLabel* cursor_label_ = nullptr;
     QLabel* tool_label_ = nullptr;
     QTimer frame_timer_;
+    std::unique_ptr<link::SlicerServer> slicer_;  // 3D Slicer, when slicer.listen is set
+    QString slicer_address_;
+    QElapsedTimer slicer_frame_clock_;
     link::LinkState link_state_ = link::LinkState::Disconnected;  // last logged
     bool plots_dirty_ = false;
     std::uint64_t frame_count_ = 0;

@@ -125,6 +125,7 @@ void MainWindow::onCameraFrame(const ProcessedFrame& frame) {
     if (!frame.rectified.empty()) {
         view_->setCameraFrame(widgets::toQImage(frame.rectified), frame.px_per_mm);
     }
+    publishSlicerFrame(frame);
     procedure_->onCameraFrame(frame);
 }
 

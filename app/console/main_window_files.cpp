@@ -213,12 +213,14 @@ void MainWindow::showSettings() {
                                  config.robot.controller_address !=
                                      parts_.config->robot.controller_address ||
                                  config.robot.controller_token_file !=
-                                     parts_.config->robot.controller_token_file;
+                                     parts_.config->robot.controller_token_file ||
+                                 config.slicer.listen != parts_.config->slicer.listen;
         *parts_.config = config;  // the next Start builds the rig from it
         if (rig_changed) {
             log_->log(LogLevel::Warning,
-                      tr("The robot backend and the controller link are chosen when the console "
-                         "starts: restart the console to use the new ones."));
+                      tr("The robot backend, the controller link and the 3D Slicer server are "
+                         "set up when the console starts: restart the console to use the new "
+                         "ones."));
         }
         if (!path.isEmpty()) {
             parts_.config_path = path;

@@ -82,6 +82,7 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
     addRow(g3, QStringLiteral("work"), tr("Cycle work p99"));
     addRow(g3, QStringLiteral("gui"), tr("View render median / GUI latency p99"));
     addRow(g3, QStringLiteral("link"), tr("Link to the controller"));
+    addRow(g3, QStringLiteral("slicer"), tr("3D Slicer"));
     layout->addWidget(loop);
 
     auto* camera = new QGroupBox(tr("Camera"), this);
@@ -171,6 +172,10 @@ void ProcedurePanel::setPlanSummary(const QString& summary) {
 void ProcedurePanel::setDiagnostics(double render_ms, double gui_latency_p99_ms) {
     findChild<QLabel*>(QStringLiteral("gui"))
         ->setText(tr("%1 / %2 ms").arg(number(render_ms, 1), number(gui_latency_p99_ms, 1)));
+}
+
+void ProcedurePanel::setSlicer(const QString& text) {
+    findChild<QLabel*>(QStringLiteral("slicer"))->setText(text);
 }
 
 void ProcedurePanel::setLink(const QString& text) {

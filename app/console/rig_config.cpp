@@ -239,6 +239,14 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
     if (const Json* j = r.object("robot")) {
         readRobot(*j, source_name, c.robot);
     }
+    if (const Json* j = r.object("slicer")) {
+        ObjectReader s(*j, "slicer", source_name);
+        c.slicer.listen = s.string("listen", c.slicer.listen);
+        s.finish();
+        if (!c.slicer.listen.empty()) {
+            checkAddress(s, "slicer.listen", c.slicer.listen);
+        }
+    }
     if (const Json* j = r.object("needle_holder")) {
         ObjectReader t(*j, "needle_holder", source_name);
         c.needle_holder.translation_mm =
@@ -337,6 +345,7 @@ std::string writeRigConfig(const RigConfig& c) {
                    {"max_spin_deg_s", c.limits.max_spin_deg_s},
                    {"max_depth_mm", c.limits.max_depth_mm},
                    {"following_error_deg", c.limits.following_error_deg}};
+    j["slicer"] = {{"listen", c.slicer.listen}};
     return j.dump(2) + "\n";
 }
 

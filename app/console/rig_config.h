@@ -77,6 +77,11 @@ struct RigLimits {
     double following_error_deg = 0.3;  // joints 1-5; joint 6 spins behind its servo lag
 };
 
+// The 3D Slicer server (docs/slicer.md): empty `listen` serves nothing.
+struct SlicerSettings {
+    std::string listen;  // "ADDR:PORT", e.g. "127.0.0.1:18945"
+};
+
 struct RigConfig {
     CameraSettings camera;
     RobotSettings robot;
@@ -85,6 +90,7 @@ struct RigConfig {
     DutyCycleSettings duty_cycle;
     ControlLoopSettings control_loop;
     RigLimits limits;
+    SlicerSettings slicer;
 };
 
 // "<source>: <key path>: <what was expected, got what>".

@@ -78,6 +78,16 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     address_->setPlaceholderText(QStringLiteral("host:port"));
     rf->addRow(tr("Backend"), backend_);
     rf->addRow(tr("Controller address"), address_);
+    token_file_ = new QLineEdit(robot);
+    token_file_->setPlaceholderText(tr("none (a controller on this computer)"));
+    token_file_->setToolTip(tr("The link's shared secret (owner-only file, 16 characters or more): "
+                               "needed when the controller listens on the network"));
+    rf->addRow(tr("Controller token file"), token_file_);
+    slicer_listen_ = new QLineEdit(robot);
+    slicer_listen_->setPlaceholderText(tr("off (e.g. 127.0.0.1:18945)"));
+    slicer_listen_->setToolTip(tr("Serve the tip, target and camera frame to 3D Slicer's "
+                                  "OpenIGTLinkIF here (docs/slicer.md)"));
+    rf->addRow(tr("3D Slicer server"), slicer_listen_);
     sim_speed_ = spin(robot, 1, 100, 1, tr(" × real time"));
     sim_speed_->setToolTip(tr("Simulated rig only: 1 is real time on the real-time loop"));
     rf->addRow(tr("Simulation speed"), sim_speed_);
@@ -177,6 +187,8 @@ void SettingsDialog::load(const RigConfig& c) {
     tracking_->setCurrentIndex(static_cast<int>(c.camera.tip_tracking));
     backend_->setCurrentIndex(static_cast<int>(c.robot.backend));
     address_->setText(QString::fromStdString(c.robot.controller_address));
+    token_file_->setText(QString::fromStdString(c.robot.controller_token_file));
+    slicer_listen_->setText(QString::fromStdString(c.slicer.listen));
     sim_speed_->setValue(c.robot.simulation_speed);
     for (std::size_t i = 0; i < 3; ++i) {
         tool_translation_[i]->setValue(c.needle_holder.translation_mm[i]);
@@ -210,6 +222,8 @@ RigConfig SettingsDialog::edited() const {
     c.camera.tip_tracking = static_cast<TipTracking>(tracking_->currentIndex());
     c.robot.backend = static_cast<RobotBackend>(backend_->currentIndex());
     c.robot.controller_address = address_->text().trimmed().toStdString();
+    c.robot.controller_token_file = token_file_->text().trimmed().toStdString();
+    c.slicer.listen = slicer_listen_->text().trimmed().toStdString();
     c.robot.simulation_speed = sim_speed_->value();
     for (std::size_t i = 0; i < 3; ++i) {
         c.needle_holder.translation_mm[i] = tool_translation_[i]->value();

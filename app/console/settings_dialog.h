@@ -46,6 +46,8 @@ private:
     QLineEdit* camera_calibration_ = nullptr;
     QComboBox* tracking_ = nullptr;
     QComboBox* backend_ = nullptr;
+    QLineEdit* token_file_ = nullptr;
+    QLineEdit* slicer_listen_ = nullptr;
     QLineEdit* address_ = nullptr;
     QDoubleSpinBox* sim_speed_ = nullptr;
     std::array<QDoubleSpinBox*, 3> tool_translation_{};

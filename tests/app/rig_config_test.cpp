@@ -6,6 +6,7 @@
 #include "app/cli/arguments.h"
 #include "app/console/console_options.h"
 #include "app/console/rig_config.h"
+#include "app/console/settings_dialog.h"
 
 namespace needlesteer::console {
 namespace {
@@ -60,6 +61,7 @@ TEST(RigConfig, WritingThenReadingGivesTheSameConfiguration) {
     c.robot.backend = RobotBackend::Remote;
     c.robot.controller_address = "10.0.0.7:18944";
     c.robot.controller_token_file = "/etc/needlesteer/token";
+    c.slicer.listen = "127.0.0.1:18945";
     c.needle_holder.translation_mm = {1.5, -2.0, 101.25};
     c.needle_holder.rotation_deg = {0.5, 0.0, -90.0};
     c.insertion_pid.tilt = {15.0, 56.25, 0.0};
@@ -92,6 +94,8 @@ TEST(RigConfig, EveryErrorNamesItsKeyPath) {
               "robot.controller_address");
     EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"controller_address": "h:70000"}})"),
               "robot.controller_address");
+    EXPECT_EQ(errorPath("{" + f + R"(, "slicer": {"listen": "18945"}})"), "slicer.listen");
+    EXPECT_EQ(errorPath("{" + f + R"(, "slicer": {"port": 18945}})"), "slicer.port");
     EXPECT_EQ(errorPath("{" + f + R"(, "needle_holder": {"translation_mm": [0, 0]}})"),
               "needle_holder.translation_mm");
     EXPECT_EQ(errorPath("{" + f + R"(, "insertion_pid": {"lateral": {"kp": -1}}})"),
@@ -140,6 +144,31 @@ TEST(ConsoleOptions, ControllerTakesAnAddressAndRefusesAnythingElse) {
             EXPECT_EQ(std::string(e.what()).rfind("--controller: ", 0), 0U) << e.what();
         }
     }
+}
+
+// The dialog must hand back every key it was given, or "OK" would silently reset what it
+// has no field for (the token file, the Slicer server were once such keys).
+TEST(SettingsDialog, OkWithoutEditsGivesBackEveryKey) {
+    RigConfig c;
+    c.camera.source = CameraSource::Device;
+    c.camera.device = "/dev/video2";
+    c.camera.calibration_file = "/tmp/cam.json";
+    c.camera.tip_tracking = TipTracking::Automatic;
+    c.robot.backend = RobotBackend::Remote;
+    c.robot.controller_address = "10.0.0.7:18944";
+    c.robot.controller_token_file = "/etc/needlesteer/token";
+    c.robot.simulation_speed = 4.0;
+    c.needle_holder.translation_mm = {0.0, 0.0, 80.0};
+    c.insertion_pid.depth.kd = 0.25;
+    c.duty_cycle.delta_s_mm = 0.5;
+    c.control_loop.max_wake_latency_ms = 20.0;
+    c.limits.following_error_deg = 0.5;
+    c.slicer.listen = "127.0.0.1:18945";
+    SettingsDialog dialog(c, QString());
+    RigConfig back;
+    QString error;
+    ASSERT_TRUE(dialog.validate(back, error)) << error.toStdString();
+    EXPECT_EQ(writeRigConfig(back), writeRigConfig(c));
 }
 
 }  // namespace
