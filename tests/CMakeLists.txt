@@ -27,6 +27,9 @@ function(needlesteer_test_folder folder label)
     set(env "")
     if(label STREQUAL "gui")
         set(env "QT_QPA_PLATFORM=offscreen")
+        # QtTest's QTRY_* fail silently under GoogleTest: these fail through it.
+        target_compile_options(${name} PRIVATE
+            -include "${CMAKE_CURRENT_SOURCE_DIR}/support/qtry_gtest.h")
     endif()
     gtest_discover_tests(${name}
         TEST_PREFIX "${folder}/"

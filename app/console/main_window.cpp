@@ -56,6 +56,7 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     for (const QString& warning : parts_.warnings) {
         log_->log(LogLevel::Warning, warning);
     }
+    procedure_->setCameraStallPolicy(parts_.config->camera.stall_policy);
     connectControllerLink();
     buildSlicer();
     loadDefaultScenario();  // opens the camera on the example's phantom
@@ -126,7 +127,7 @@ void MainWindow::buildDocks() {
 // change of state in the log.
 void MainWindow::connectControllerLink() {
     if (!parts_.link) {
-        panel_->setLink(tr("none: the rig runs in this process"));
+        panel_->setLink(tr("none (in-process rig)"));
         return;
     }
     panel_->setLink(parts_.link->describe());

@@ -216,6 +216,7 @@ void MainWindow::showSettings() {
                                      parts_.config->robot.controller_token_file ||
                                  config.slicer.listen != parts_.config->slicer.listen;
         *parts_.config = config;  // the next Start builds the rig from it
+        procedure_->setCameraStallPolicy(config.camera.stall_policy);
         if (rig_changed) {
             log_->log(LogLevel::Warning,
                       tr("The robot backend, the controller link and the 3D Slicer server are "

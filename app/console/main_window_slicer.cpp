@@ -12,7 +12,7 @@ namespace needlesteer::console {
 void MainWindow::buildSlicer() {
     const std::string& listen = parts_.config->slicer.listen;
     if (listen.empty()) {
-        panel_->setSlicer(tr("off (slicer.listen or --slicer)"));
+        panel_->setSlicer(tr("off"));
         return;
     }
     std::string error;

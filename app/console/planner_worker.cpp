@@ -76,6 +76,7 @@ std::uint64_t PlannerThread::request(PlanRequest request) {
                               Q_ARG(needlesteer::console::PlanRequest, request));
     if (!busy_) {
         busy_ = true;
+        busy_since_.start();
         emit busyChanged(true);
     }
     return request.id;

@@ -3,6 +3,7 @@
 #include <atomic>
 #include <memory>
 
+#include <QElapsedTimer>
 #include <QObject>
 #include <QThread>
 
@@ -47,6 +48,10 @@ public:
     void cancel();
     std::uint64_t latestRequest() const { return latest_.load(); }
     bool busy() const { return busy_; }
+    // How long the planner has been busy without answering (ms; 0 when idle). Newer
+    // requests do not restart it: a planner that never answers stays visible (the console's
+    // planner watchdog, docs/safety.md).
+    qint64 busyForMs() const { return busy_ ? busy_since_.elapsed() : 0; }
 
 signals:
     void planned(const needlesteer::console::PlanOutcome& outcome);
@@ -61,6 +66,7 @@ private:
     std::shared_ptr<std::atomic<bool>> latest_cancel_;
     std::uint64_t next_id_ = 0;
     bool busy_ = false;
+    QElapsedTimer busy_since_;
 };
 
 }  // namespace needlesteer::console

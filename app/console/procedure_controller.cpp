@@ -224,6 +224,7 @@ void ProcedureController::start() {
     replans_ = 0;
     tip_updates_ = 0;
     fault_latched_ = false;
+    near_obstacle_ = -1;
     log(LogLevel::Info, tr("Insertion started on %1.").arg(QString::fromStdString(rig_->description())));
     setPhase(tr("Inserting. Correct the tip with the Tip tool (K) when it drifts; Esc or Space stops."));
 }
@@ -373,6 +374,7 @@ void ProcedureController::onScenarioChanged(widgets::ScenarioPart part) {
 }
 
 void ProcedureController::tick() {
+    checkPlanner();  // before an insertion too: the initial plan
     if (!rig_) {
         return;
     }
@@ -394,6 +396,7 @@ void ProcedureController::tick() {
                    tr("The arm holds its pose. Read the log, fix the cause, then Reset."));
         return;
     }
+    checkTipPosition();  // first: a tip inside an obstacle is a fault, not a stale plan
     checkStalePlan();
     checkCameraStall();
     checkRigLink();

@@ -16,6 +16,7 @@
 #include "app/console/operator_journal.h"
 #include "app/console/plan_types.h"
 #include "app/console/planner_worker.h"
+#include "app/console/rig_config.h"
 #include "app/console/rig_session.h"
 #include "app/console/run_state.h"
 #include "app/console/telemetry_digest.h"
@@ -78,12 +79,16 @@ public:
     // What the insertion model predicts now, for the tracker's prior.
     TrackingPrior trackingPrior() const;
 
+    // The planner watchdog: a planner busy this long past twice its time limit is reported.
+    static constexpr qint64 kPlannerGraceMs = 1000;
     // Empty when the scenario can be planned; else why not (the strict loader's words).
     static QString scenarioProblem(const Scenario& scenario);
     // The camera calibration in force (none without a camera): recorded with the session.
     void setCameraCalibration(const std::optional<vision::CameraCalibration>& calibration) {
         calibration_ = calibration;
     }
+    // What a camera that stops sending frames does to the insertion (camera.stall_policy).
+    void setCameraStallPolicy(CameraStallPolicy policy) { stall_policy_ = policy; }
     // What waits for the next insertion's session (tests).
     const OperatorJournal& journal() const { return journal_; }
 
@@ -129,7 +134,9 @@ private:
     // From the tip `from` seen at insertion depth `depth_mm` (negative: the depth now).
     void requestAdaptiveReplan(const Configuration& from, const QString& why, double depth_mm = -1.0);
     void setPhase(const QString& detail);
-    void raiseFault(const QString& what, const QString& todo);
+    // Stops, latches, says what happened and what to do; `code` names it in the session.
+    void raiseFault(const QString& what, const QString& todo, const char* code = "rig_fault");
+    static constexpr double kTipToleranceMm = 0.1;  // the model tip's rounding, not a margin
     void beginRecording();
     void checkStalePlan();
     void endRecording(const std::string& reason);
@@ -146,6 +153,7 @@ private:
     std::unique_ptr<InsertionRecording> recording_;
     OperatorJournal journal_;  // clicks, edits and log lines between insertions
     std::optional<vision::CameraCalibration> calibration_;
+    CameraStallPolicy stall_policy_ = CameraStallPolicy::Pause;
     std::filesystem::path session_folder_ = InsertionRecording::defaultFolder();
     RunState state_;
     std::optional<PlanOutcome> current_plan_;
@@ -163,6 +171,10 @@ private:
     bool automatic_tracking_ = false;
     void checkCameraStall();
     void checkRigLink();  // procedure_safety.cpp
+    void checkPlanner();  // procedure_safety.cpp
+    void checkTipPosition();  // procedure_safety.cpp
+    int near_obstacle_ = -1;  // the obstacle whose safety margin the tip is in (warned once)
+    bool planner_warned_ = false;  // for the current busy spell
     QElapsedTimer since_last_frame_;
     bool frames_this_insertion_ = false;
     ReplanTrigger trigger_;

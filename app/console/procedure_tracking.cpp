@@ -105,28 +105,51 @@ void ProcedureController::onCameraFrame(const ProcessedFrame& frame) {
     }
 }
 
+// Camera frames stopping (issue 9): whether the tip is tracked or clicked, the operator
+// steers by the image, so by default a camera silent for kCameraStallMs pauses the insertion;
+// camera.stall_policy "continue" goes on on the model with a warning instead. Once reported,
+// the check waits for the next frame (Resume on a still-frozen camera goes on on the model).
 void ProcedureController::checkCameraStall() {
-    if (!automatic_tracking_ || !frames_this_insertion_ || state_.phase() != RunPhase::Inserting ||
+    if (!frames_this_insertion_ || state_.phase() != RunPhase::Inserting ||
         !since_last_frame_.isValid() || since_last_frame_.elapsed() < kCameraStallMs) {
         return;
     }
     const qint64 ms = since_last_frame_.elapsed();
+    frames_this_insertion_ = false;  // re-armed by the next frame
+    const bool go_on = stall_policy_ == CameraStallPolicy::Continue;
+    const QString seconds = QString::number(ms / 1000.0, 'f', 1);
+    if (recording_) {
+        recording_->event(faultEvent(sessionTime(), "camera_stall",
+                                     std::string(go_on ? "continuing on the model" : "paused") +
+                                         ": no camera frame for " + std::to_string(ms) + " ms"));
+    }
+    if (go_on) {
+        log(LogLevel::Warning, tr("No camera frame for %1 ms: the insertion continues on the model "
+                                  "(camera.stall_policy \"continue\").")
+                                   .arg(ms));
+        emit notice(Severity::Warning, QStringLiteral("camera-stall"),
+                    tr("The camera has sent no frame for %1 s: the image is frozen and the "
+                       "insertion continues on the model.")
+                        .arg(seconds),
+                    tr("Do not correct the tip on a frozen image. Stop if you need to see the "
+                       "needle."));
+        return;
+    }
     if (rig_) {
         rig_->pause();
     }
     state_.pause();
-    frames_this_insertion_ = false;  // re-armed by the next frame
-    log(LogLevel::Error, tr("PAUSED: no camera frame for %1 ms while tracking the tip.").arg(ms));
-    if (recording_) {
-        recording_->event(faultEvent(sessionTime(), "camera_stall",
-                                     "paused: no camera frame for " + std::to_string(ms) + " ms"));
-    }
+    log(LogLevel::Error, tr("PAUSED: no camera frame for %1 ms.").arg(ms));
     emit notice(Severity::Fault, QStringLiteral("camera-stall"),
-                tr("Paused: the camera has sent no frame for %1 s, so the tip is not being "
-                   "tracked.")
-                    .arg(ms / 1000.0, 0, 'f', 1),
-                tr("Check the camera. Resume continues when frames come back; to continue on the "
-                   "model alone, switch Auto-track off (Ctrl+T) and Resume."));
+                automatic_tracking_
+                    ? tr("Paused: the camera has sent no frame for %1 s, so the tip is not being "
+                         "tracked.")
+                          .arg(seconds)
+                    : tr("Paused: the camera has sent no frame for %1 s, so the image is "
+                         "frozen.")
+                          .arg(seconds),
+                tr("Check the camera. Resume continues (on the model alone while the camera "
+                   "stays frozen); camera.stall_policy \"continue\" goes on by itself."));
     setPhase(tr("Paused: the camera stopped sending frames."));
 }
 

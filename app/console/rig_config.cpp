@@ -146,6 +146,7 @@ private:
 
 constexpr std::array<const char*, 3> kCameraSources{"simulated", "device", "video_file"};
 constexpr std::array<const char*, 2> kTrackings{"manual", "automatic"};
+constexpr std::array<const char*, 2> kStallPolicies{"pause", "continue"};
 constexpr std::array<const char*, 2> kBackends{"simulated", "remote"};
 
 void checkAddress(const ObjectReader& r, const std::string& path, const std::string& address) {
@@ -173,6 +174,8 @@ void readCamera(const Json& j, const std::string& source, CameraSettings& c) {
     c.calibration_file = r.string("calibration_file", c.calibration_file);
     c.tip_tracking = static_cast<TipTracking>(
         r.choice("tip_tracking", static_cast<std::size_t>(c.tip_tracking), kTrackings));
+    c.stall_policy = static_cast<CameraStallPolicy>(
+        r.choice("stall_policy", static_cast<std::size_t>(c.stall_policy), kStallPolicies));
     r.finish();
     if (c.source == CameraSource::Device && c.device.empty()) {
         r.fail("camera.device", "expected a device path or index for source \"device\"");
@@ -324,7 +327,8 @@ std::string writeRigConfig(const RigConfig& c) {
                    {"height", c.camera.height},
                    {"fps", c.camera.fps},
                    {"calibration_file", c.camera.calibration_file},
-                   {"tip_tracking", kTrackings[static_cast<std::size_t>(c.camera.tip_tracking)]}};
+                   {"tip_tracking", kTrackings[static_cast<std::size_t>(c.camera.tip_tracking)]},
+                   {"stall_policy", kStallPolicies[static_cast<std::size_t>(c.camera.stall_policy)]}};
     j["robot"] = {{"backend", kBackends[static_cast<std::size_t>(c.robot.backend)]},
                   {"controller_address", c.robot.controller_address},
                   {"controller_token_file", c.robot.controller_token_file},

@@ -15,6 +15,7 @@ inline constexpr const char* kRigConfigFormat = "needlesteer.rig/1";
 
 enum class CameraSource { Simulated, Device, VideoFile };
 enum class TipTracking { Manual, Automatic };
+enum class CameraStallPolicy { Pause, Continue };
 enum class RobotBackend { Simulated, Remote };
 
 struct CameraSettings {
@@ -26,6 +27,8 @@ struct CameraSettings {
     double fps = 30.0;
     std::string calibration_file;  // empty: the simulated camera's own calibration
     TipTracking tip_tracking = TipTracking::Manual;
+    // No frame for 1 s during an insertion: pause it, or go on on the model with a warning.
+    CameraStallPolicy stall_policy = CameraStallPolicy::Pause;
 };
 
 struct RobotSettings {

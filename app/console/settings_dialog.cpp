@@ -61,6 +61,10 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     camera_calibration_->setPlaceholderText(tr("none (simulated camera: exact)"));
     tracking_ = new QComboBox(camera);
     tracking_->addItems({tr("Manual (operator clicks)"), tr("Automatic tip tracking")});
+    stall_policy_ = new QComboBox(camera);
+    stall_policy_->addItems({tr("Pause the insertion"), tr("Continue on the model")});
+    stall_policy_->setToolTip(tr("What happens when the camera sends no frame for 1 s during an "
+                                 "insertion"));
     cf->addRow(tr("Source"), camera_source_);
     cf->addRow(tr("Device"), camera_device_);
     cf->addRow(tr("Video file"), camera_video_);
@@ -68,6 +72,7 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     cf->addRow(tr("Frame rate"), camera_fps_);
     cf->addRow(tr("Calibration file"), camera_calibration_);
     cf->addRow(tr("Tip feedback"), tracking_);
+    cf->addRow(tr("When frames stop"), stall_policy_);
     tabs->addTab(camera, tr("Camera"));
 
     auto* robot = new QWidget(tabs);
@@ -185,6 +190,7 @@ void SettingsDialog::load(const RigConfig& c) {
     camera_fps_->setValue(c.camera.fps);
     camera_calibration_->setText(QString::fromStdString(c.camera.calibration_file));
     tracking_->setCurrentIndex(static_cast<int>(c.camera.tip_tracking));
+    stall_policy_->setCurrentIndex(static_cast<int>(c.camera.stall_policy));
     backend_->setCurrentIndex(static_cast<int>(c.robot.backend));
     address_->setText(QString::fromStdString(c.robot.controller_address));
     token_file_->setText(QString::fromStdString(c.robot.controller_token_file));
@@ -220,6 +226,7 @@ RigConfig SettingsDialog::edited() const {
     c.camera.fps = camera_fps_->value();
     c.camera.calibration_file = camera_calibration_->text().trimmed().toStdString();
     c.camera.tip_tracking = static_cast<TipTracking>(tracking_->currentIndex());
+    c.camera.stall_policy = static_cast<CameraStallPolicy>(stall_policy_->currentIndex());
     c.robot.backend = static_cast<RobotBackend>(backend_->currentIndex());
     c.robot.controller_address = address_->text().trimmed().toStdString();
     c.robot.controller_token_file = token_file_->text().trimmed().toStdString();

@@ -46,6 +46,7 @@ private:
     QLineEdit* camera_calibration_ = nullptr;
     QComboBox* tracking_ = nullptr;
     QComboBox* backend_ = nullptr;
+    QComboBox* stall_policy_ = nullptr;
     QLineEdit* token_file_ = nullptr;
     QLineEdit* slicer_listen_ = nullptr;
     QLineEdit* address_ = nullptr;

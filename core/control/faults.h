@@ -18,6 +18,7 @@ enum class Fault : std::uint32_t {
     DepthLimit = 1U << 7,          // insertion deeper than the needle's max_depth_mm
     InvalidMeasurement = 1U << 8,  // non-finite joints or a non-positive time step
     TaskError = 1U << 9,           // beta, x, y or depth error above its limit
+    LoopOverrun = 1U << 10,        // the control cycle's own work overran its period repeatedly
 };
 
 constexpr std::uint32_t faultBit(Fault f) {
@@ -49,6 +50,8 @@ inline const char* toString(Fault f) {
             return "invalid measurement";
         case Fault::TaskError:
             return "insertion task error above limit";
+        case Fault::LoopOverrun:
+            return "control cycle overrunning its period repeatedly (the computer is too busy)";
     }
     return "?";
 }
@@ -57,7 +60,7 @@ inline const char* toString(Fault f) {
 inline constexpr Fault kAllFaults[] = {
     Fault::JointLimit,         Fault::JointSpeed, Fault::FollowingError, Fault::LateWakeup,
     Fault::EmergencyStop,      Fault::RobotFault, Fault::SpinIncomplete, Fault::DepthLimit,
-    Fault::InvalidMeasurement, Fault::TaskError,
+    Fault::InvalidMeasurement, Fault::TaskError,  Fault::LoopOverrun,
 };
 
 }  // namespace needlesteer

@@ -35,11 +35,15 @@ void SteeringCycle::reset(const JointVector& measured) {
 
 void SteeringCycle::command(SteeringCommand command) {
     switch (command) {
+        // Commands that arrive between two cycles keep their order: a Stop cancels a Start
+        // queued before it, and a Start after a Stop runs after it (Stop then Resume from
+        // the console in the same millisecond must resume, not stay stopped).
         case SteeringCommand::Start:
             start_requested_ = true;
             break;
         case SteeringCommand::Stop:
             stop_requested_ = true;
+            start_requested_ = false;
             break;
         case SteeringCommand::ClearFaults:
             clear_requested_ = true;
@@ -80,7 +84,6 @@ const TelemetrySample& SteeringCycle::step(const SteeringInputs& in) {
     if (stop_requested_) {
         duty_cycle_.stop();
         stop_requested_ = false;
-        start_requested_ = false;
     }
     if (start_requested_) {
         if (faults_ == 0) {

@@ -8,11 +8,12 @@ SteeringLoop::SteeringLoop(Robot& robot, SteeringCycle& cycle, SteeringChannels&
     : robot_(robot), cycle_(cycle), channels_(channels) {}
 
 void SteeringLoop::cycle(const CycleTiming& timing) noexcept {
-    runCycle(timing.t_s, timing.dt_s, timing.wake_latency_s, timing.late, timing.previous_work_s);
+    runCycle(timing.t_s, timing.dt_s, timing.wake_latency_s, timing.late, timing.previous_work_s,
+             timing.overrunning);
 }
 
 void SteeringLoop::runCycle(double t, double dt, double wake_latency_s, bool late,
-                            double previous_work_s) noexcept {
+                            double previous_work_s, bool overrunning) noexcept {
     const bool read_ok = robot_.read(t, dt);
 
     if (auto schedule = channels_.schedule.readIfNew(schedule_seen_)) {
@@ -44,6 +45,9 @@ void SteeringLoop::runCycle(double t, double dt, double wake_latency_s, bool lat
     }
     if (late) {
         in.external_faults |= faultBit(Fault::LateWakeup);
+    }
+    if (overrunning) {
+        in.external_faults |= faultBit(Fault::LoopOverrun);
     }
     const TelemetrySample& sample = cycle_.step(in);
 

@@ -41,7 +41,7 @@ class SteeringLoop : public RealtimeTask {
     void cycle(const CycleTiming& timing) noexcept override;
     // The same cycle in simulated time.
     void runCycle(double t, double dt, double wake_latency_s = 0.0, bool late = false,
-                  double previous_work_s = 0.0) noexcept;
+                  double previous_work_s = 0.0, bool overrunning = false) noexcept;
 
     const TelemetrySample& lastSample() const { return cycle_.lastSample(); }
 

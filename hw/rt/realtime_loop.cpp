@@ -1,5 +1,7 @@
 #include "hw/rt/realtime_loop.h"
 
+#include <algorithm>
+
 #include <pthread.h>
 #include <sched.h>
 #include <sys/mman.h>
@@ -28,6 +30,10 @@ RealtimeLoop::RealtimeLoop(RealtimeTask& task, const LoopOptions& options, LoopC
         options_.rate_hz > 0.0 && std::isfinite(options_.rate_hz) ? options_.rate_hz : 1000.0;
     period_ns_ = static_cast<std::int64_t>(std::llround(1e9 / rate));
     late_limit_ns_ = static_cast<std::int64_t>(std::llround(options_.late_wakeup_limit_s * 1e9));
+    overrun_limit_ = static_cast<std::size_t>(
+        std::clamp(options_.work_overrun_limit, 1, static_cast<int>(kMaxOverrunLimit)));
+    overrun_window_ns_ = static_cast<std::int64_t>(
+        std::llround(std::max(0.0, options_.work_overrun_window_s) * 1e9));
 }
 
 RealtimeLoop::~RealtimeLoop() {
@@ -53,10 +59,23 @@ void RealtimeLoop::runOne() {
     timing.wake_latency_s = static_cast<double>(latency) * 1e-9;
     timing.late = latency > late_limit_ns_;
     timing.previous_work_s = static_cast<double>(last_work_ns_) * 1e-9;
+    timing.overrunning = overrunning_;
     task_.cycle(timing);
     const std::int64_t end = clock_.nowNs();
 
     last_work_ns_ = end - wake;
+    if (last_work_ns_ > period_ns_) {
+        // One more than the limit within the window: the oldest of the last `limit` is
+        // recent enough.
+        if (overrun_count_ == overrun_limit_ &&
+            end - overrun_end_ns_[overrun_head_] <= overrun_window_ns_) {
+            overrunning_ = true;
+        }
+        overrun_end_ns_[overrun_head_] = end;
+        overrun_head_ = (overrun_head_ + 1) % overrun_limit_;
+        overrun_count_ = std::min(overrun_count_ + 1, overrun_limit_);
+        work_overruns_.fetch_add(1, std::memory_order_relaxed);
+    }
     last_wake_ns_ = wake;
     // The next deadline is the next grid point after this cycle's end: deadlines already
     // passed are skipped (counted), never run back to back.
@@ -149,6 +168,7 @@ LoopStatistics RealtimeLoop::statistics() const {
     s.cycles = cycles_.load(std::memory_order_relaxed);
     s.overruns = overruns_.load(std::memory_order_relaxed);
     s.late_wakeups = late_wakeups_.load(std::memory_order_relaxed);
+    s.work_overruns = work_overruns_.load(std::memory_order_relaxed);
     const std::uint64_t periods = jitter_.count();
     s.period_mean_s = periods > 0
                           ? static_cast<double>(period_sum_ns_.load(std::memory_order_relaxed)) *
@@ -170,6 +190,7 @@ void RealtimeLoop::resetStatistics() {
     cycles_.store(0, std::memory_order_relaxed);
     overruns_.store(0, std::memory_order_relaxed);
     late_wakeups_.store(0, std::memory_order_relaxed);
+    work_overruns_.store(0, std::memory_order_relaxed);
     period_sum_ns_.store(0, std::memory_order_relaxed);
     jitter_.clear();
     wake_latency_.clear();

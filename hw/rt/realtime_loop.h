@@ -1,5 +1,6 @@
 #pragma once
 
+#include <array>
 #include <atomic>
 #include <cstdint>
 #include <functional>
@@ -29,6 +30,9 @@ struct CycleTiming {
     double wake_latency_s = 0.0;   // how late after its deadline this cycle woke
     bool late = false;             // wake_latency_s above the limit: stop the motion
     double previous_work_s = 0.0;  // the previous cycle's own work time
+    // The loop's own work outlasted its period more than work_overrun_limit times within
+    // work_overrun_window_s: the computer cannot keep the rate; stop the motion. Sticky.
+    bool overrunning = false;
 };
 
 // What the loop runs. cycle() must not block, allocate or lock.
@@ -41,6 +45,12 @@ class RealtimeTask {
 struct LoopOptions {
     double rate_hz = 1000.0;
     double late_wakeup_limit_s = 0.05;
+    // A cycle whose own work takes longer than the period is a work overrun (a late wake-up
+    // is the scheduler's, counted apart); more than `work_overrun_limit` (1 to 63; 50 by default,
+    // 5% of the cycles at 1 kHz: preemption inflates a work time now and then on a loaded machine)
+    // of them within `work_overrun_window_s` flags the task (CycleTiming::overrunning).
+    int work_overrun_limit = 50;
+    double work_overrun_window_s = 1.0;
     bool realtime_priority = true;  // SCHED_FIFO at `priority`
     int priority = 80;
     bool lock_memory = true;  // mlockall(MCL_CURRENT | MCL_FUTURE)
@@ -53,8 +63,9 @@ struct LoopOptions {
 // A consistent-enough snapshot of the loop statistics (each figure is read atomically).
 struct LoopStatistics {
     std::uint64_t cycles = 0;
-    std::uint64_t overruns = 0;      // deadlines skipped because a cycle ended after them
-    std::uint64_t late_wakeups = 0;  // wake-ups beyond late_wakeup_limit_s
+    std::uint64_t overruns = 0;       // deadlines skipped because a cycle ended after them
+    std::uint64_t late_wakeups = 0;   // wake-ups beyond late_wakeup_limit_s
+    std::uint64_t work_overruns = 0;  // cycles whose own work outlasted the period
     double period_mean_s = 0.0;
     double jitter_p50_s = 0.0, jitter_p99_s = 0.0, jitter_max_s = 0.0;  // |dt - period|
     double wake_latency_p50_s = 0.0, wake_latency_p99_s = 0.0, wake_latency_max_s = 0.0;
@@ -104,6 +115,14 @@ class RealtimeLoop {
     std::int64_t last_wake_ns_ = 0;
     std::int64_t last_work_ns_ = 0;
     std::uint64_t index_ = 0;
+    // When the latest work overruns ended (a ring of work_overrun_limit), for the policy.
+    static constexpr std::size_t kMaxOverrunLimit = 63;
+    std::array<std::int64_t, kMaxOverrunLimit> overrun_end_ns_{};
+    std::size_t overrun_limit_ = 50;
+    std::size_t overrun_head_ = 0;
+    std::size_t overrun_count_ = 0;
+    std::int64_t overrun_window_ns_ = 1000000000;
+    bool overrunning_ = false;
 
     std::thread thread_;
     std::atomic<bool> stop_requested_{false};
@@ -113,6 +132,7 @@ class RealtimeLoop {
     std::atomic<std::uint64_t> cycles_{0};
     std::atomic<std::uint64_t> overruns_{0};
     std::atomic<std::uint64_t> late_wakeups_{0};
+    std::atomic<std::uint64_t> work_overruns_{0};
     std::atomic<std::int64_t> period_sum_ns_{0};
     LatencyHistogram jitter_;
     LatencyHistogram wake_latency_;

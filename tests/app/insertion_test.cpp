@@ -27,9 +27,11 @@ using test::drag;
 
 RigConfig fastRig() {
     RigConfig c;
-    c.robot.simulation_speed = 25.0;     // the same control cycle, in simulated time x25
-    c.duty_cycle.omega_ref_deg_s = 600;  // T_rot = 0.6 s
-    c.duty_cycle.delta_s_mm = 2.0;       // nu up to 3.3 mm/s
+    c.robot.simulation_speed = 10.0;  // the same control cycle, in simulated time x10
+    // 540 deg/s (T_rot = 0.67 s), under joint 6's 600 deg/s limit: at 600 the servo's
+    // overshoot tripped the joint speed fault at once, which the silent QTRY_* of QtTest hid.
+    c.duty_cycle.omega_ref_deg_s = 540;
+    c.duty_cycle.delta_s_mm = 2.0;  // nu up to 3 mm/s
     return c;
 }
 

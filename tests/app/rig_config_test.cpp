@@ -164,6 +164,7 @@ TEST(SettingsDialog, OkWithoutEditsGivesBackEveryKey) {
     c.control_loop.max_wake_latency_ms = 20.0;
     c.limits.following_error_deg = 0.5;
     c.slicer.listen = "127.0.0.1:18945";
+    c.camera.stall_policy = CameraStallPolicy::Continue;
     SettingsDialog dialog(c, QString());
     RigConfig back;
     QString error;

@@ -7,6 +7,7 @@
 #include <igtlPointMessage.h>
 #include <igtlTransformMessage.h>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -173,10 +174,17 @@ TEST(SlicerConsole, ASlicerClientReceivesTheTargetTheTipAndTheFrame) {
                                  window.procedure()->digest().latest()->insertion_depth_mm > 5.0,
                              30000);
     QTRY_VERIFY_WITH_TIMEOUT(slicer.tips() >= 10, 5000);
-    const auto& latest = *window.procedure()->digest().latest();
+    // The tip a frame or two ago (at 10x simulated time the needle moves ~1 mm a frame):
+    // it must lie on the path the model tip has taken, in the plane y = 0 of Slicer.
     const auto tip = slicer.lastTip();
-    EXPECT_NEAR(tip[0], latest.model_tip_x_mm, 1.0);
-    EXPECT_NEAR(tip[2], -latest.model_tip_y_mm, 1.0);
+    EXPECT_NEAR(tip[1], 0.0, 1e-4);
+    const Eigen::Vector2d plane(tip[0], -tip[2]);
+    double nearest = 1e9;
+    for (const Eigen::Vector2d& p : window.procedure()->digest().modelTrace()) {
+        nearest = std::min(nearest, (p - plane).norm());
+    }
+    EXPECT_LT(nearest, 0.5) << "Slicer's tip (" << plane.transpose()
+                            << ") is off the needle's path";
     window.procedure()->stop();
     window.document()->markSaved(QString());
     std::filesystem::remove_all(sessions);

@@ -23,9 +23,10 @@ namespace {
 
 class TrackingInsertionTest : public ::testing::Test {
   protected:
-    void open(bool automatic) {
+    void open(bool automatic, CameraStallPolicy stall = CameraStallPolicy::Pause) {
         QStandardPaths::setTestModeEnabled(true);
         RigConfig config;
+        config.camera.stall_policy = stall;
         // The paper's duty cycling (360 deg/s, 1 mm per cycle) in simulated time x10; the
         // camera films at 30 fps of the wall clock, so a frame every 1/3 s of insertion.
         config.robot.simulation_speed = 10.0;
@@ -173,14 +174,16 @@ TEST_F(TrackingInsertionTest, ACameraThatStopsSendingFramesPausesATrackedInserti
     const qint64 detected_ms = since_freeze.elapsed();
     std::printf("camera stall detected after %lld ms\n", static_cast<long long>(detected_ms));
     EXPECT_GE(detected_ms, ProcedureController::kCameraStallMs - 100);  // not before the limit
-    EXPECT_LT(detected_ms, ProcedureController::kCameraStallMs + 2500);  // + frames in flight, one tick
+    EXPECT_LT(detected_ms,
+              ProcedureController::kCameraStallMs + 2500);  // + frames in flight, one tick
     EXPECT_NE(window->noticeBanner()->text().indexOf(QStringLiteral("camera")), -1)
         << window->noticeBanner()->text().toStdString();
     // Paused means no motion: once the telemetry shows the stop (the GUI drains it behind the
     // control loop), the depth holds.
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->digest().latest()->fsm_state == DutyCycleState::Stop &&
-                                 window->procedure()->digest().latest()->nu_mm_s == 0.0,
-                             5000);
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window->procedure()->digest().latest()->fsm_state == DutyCycleState::Stop &&
+            window->procedure()->digest().latest()->nu_mm_s == 0.0,
+        5000);
     QTest::qWait(200);
     const double held = window->procedure()->digest().latest()->insertion_depth_mm;
     QTest::qWait(500);
@@ -191,6 +194,48 @@ TEST_F(TrackingInsertionTest, ACameraThatStopsSendingFramesPausesATrackedInserti
     EXPECT_EQ(window->procedure()->phase(), RunPhase::Inserting);
     const int tracked = window->procedure()->trackedFrames();
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->trackedFrames() > tracked + 5, 10000);
+    EXPECT_EQ(window->procedure()->phase(), RunPhase::Inserting);
+}
+
+// Clicking on the image needs a live image too: a frozen camera pauses a manual insertion.
+TEST_F(TrackingInsertionTest, AFrozenCameraPausesAManualInsertionToo) {
+    open(false);
+    QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
+    window->action("plan")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
+    window->action("start")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->digest().latest() &&
+                                 window->procedure()->digest().latest()->insertion_depth_mm > 1.0,
+                             20000);
+    window->camera()->injectFrozenCamera(true);
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Paused, 5000);
+    EXPECT_NE(window->noticeBanner()->text().indexOf(QStringLiteral("image is frozen")), -1)
+        << window->noticeBanner()->text().toStdString();
+    // Resume on a camera still frozen goes on on the model, without pausing again.
+    window->action("resume")->trigger();
+    const double resumed_at = window->procedure()->digest().latest()->insertion_depth_mm;
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window->procedure()->digest().latest()->insertion_depth_mm > resumed_at + 0.5, 20000);
+    EXPECT_EQ(window->procedure()->phase(), RunPhase::Inserting);
+}
+
+// camera.stall_policy "continue": the insertion goes on on the model, with a warning.
+TEST_F(TrackingInsertionTest, WithTheContinuePolicyAFrozenCameraOnlyWarns) {
+    open(true, CameraStallPolicy::Continue);
+    QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
+    window->action("plan")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
+    window->action("start")->trigger();
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->trackedFrames() > 10, 20000);
+    window->camera()->injectFrozenCamera(true);
+    QTRY_COMPARE_WITH_TIMEOUT(window->noticeBanner()->currentKey(), QStringLiteral("camera-stall"),
+                              5000);
+    EXPECT_NE(window->noticeBanner()->text().indexOf(QStringLiteral("continues on the model")), -1)
+        << window->noticeBanner()->text().toStdString();
+    EXPECT_EQ(window->procedure()->phase(), RunPhase::Inserting);
+    const double depth = window->procedure()->digest().latest()->insertion_depth_mm;
+    QTRY_VERIFY_WITH_TIMEOUT(
+        window->procedure()->digest().latest()->insertion_depth_mm > depth + 0.5, 20000);
     EXPECT_EQ(window->procedure()->phase(), RunPhase::Inserting);
 }
 

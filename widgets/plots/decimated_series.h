@@ -15,7 +15,10 @@ namespace needlesteer::widgets {
 // between rewrites a plot appends the new points only.
 class DecimatedSeries {
 public:
-    explicit DecimatedSeries(double bucket_s = 0.02, int max_points = 3000);
+    // 800 points (400 min/max buckets) is about two per pixel of a docked plot: Qt Charts
+    // strokes every point of a series on each repaint, so more only costs time (at 3000,
+    // six series stalled the GUI for seconds at 10x simulated time).
+    explicit DecimatedSeries(double bucket_s = 0.02, int max_points = 800);
 
     // Samples must come in non-decreasing time; an older one is ignored.
     void add(double t_s, double value);

@@ -115,6 +115,27 @@ TEST_F(SteeringCycleTest, EmergencyStopHoldsThePoseInTheSameCycle) {
     EXPECT_GT(cycle_.depthMm(), 0.25 + 0.3);
 }
 
+// The console's Stop and Resume can reach the control thread between the same two cycles:
+// the later one wins, as the operator meant (a lost Resume left the needle stopped while the
+// console showed it inserting).
+TEST_F(SteeringCycleTest, CommandsBetweenTwoCyclesKeepTheirOrder) {
+    cycle_.setSchedule(oneSegment(0.5, 1, 100.0));
+    cycle_.command(SteeringCommand::Start);
+    runFor(0.2);
+    ASSERT_EQ(cycle_.lastSample().fsm_state, DutyCycleState::RotIns);
+    cycle_.command(SteeringCommand::Stop);
+    cycle_.command(SteeringCommand::Stop);
+    cycle_.command(SteeringCommand::Start);
+    EXPECT_NE(step().fsm_state, DutyCycleState::Stop) << "stop, stop, start: running";
+    EXPECT_GT(cycle_.lastSample().nu_mm_s, 0.0);
+    cycle_.command(SteeringCommand::Start);
+    cycle_.command(SteeringCommand::Stop);
+    const TelemetrySample& s = step();
+    EXPECT_EQ(s.fsm_state, DutyCycleState::Stop) << "start, stop: stopped";
+    EXPECT_EQ(s.nu_mm_s, 0.0);
+    EXPECT_EQ(s.omega_rad_s, 0.0);
+}
+
 TEST_F(SteeringCycleTest, StuckJointIsAFollowingErrorFault) {
     cycle_.setSchedule(oneSegment(0.5, 1, 100.0));
     cycle_.command(SteeringCommand::Start);

@@ -83,6 +83,19 @@ TEST(SteeringLoop, AWakeUpBeyondTheLimitIsAFaultThatStopsTheMotion) {
     EXPECT_EQ(loop.statistics().late_wakeups, 1U);
 }
 
+TEST(SteeringLoop, RepeatedOverrunsAreAFaultThatStopsTheMotion) {
+    RigHarness h(paperScenario());
+    h.start(makeSchedule({{0.0, 100.0, 0.5, 1}}));
+    h.runFor(1.0);
+    ASSERT_EQ(h.cycle.faults(), 0U);
+    ASSERT_GT(h.loop.lastSample().nu_mm_s, 0.0);
+    // The loop flags the task (RealtimeLoop's policy): the very cycle stops the needle.
+    h.loop.runCycle(h.t, RigHarness::kDt, 0.0, false, 0.0015, true);
+    EXPECT_TRUE(hasFault(h.cycle.faults(), Fault::LoopOverrun));
+    EXPECT_EQ(h.loop.lastSample().nu_mm_s, 0.0);
+    EXPECT_EQ(h.loop.lastSample().omega_rad_s, 0.0);
+}
+
 TEST(SteeringLoop, CommandsAndSchedulesArriveThroughTheChannels) {
     RigHarness h(paperScenario());
     h.runFor(0.1);

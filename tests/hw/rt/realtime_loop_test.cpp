@@ -172,5 +172,49 @@ TEST(RealtimeLoop, RunsOnItsOwnThreadAndStops) {
     }
 }
 
+// The repeated-overrun policy (issue 9): a cycle whose own work outlasts its period now and
+// then is tolerated; more than work_overrun_limit of them within the window flags the task,
+// from the next cycle on, for good. Late wake-ups (the scheduler's) do not count.
+TEST(RealtimeLoop, RepeatedWorkOverrunsFlagTheTaskAndOccasionalOnesDoNot) {
+    ScriptedClock clock;
+    RecordingTask task(&clock);
+    task.timings.reserve(2000);
+    LoopOptions options = testOptions();
+    options.work_overrun_limit = 3;
+    options.work_overrun_window_s = 0.5;
+    // Three overruns of 1.5 ms within the first 100 cycles (at the limit, not beyond), then,
+    // some 800 ms later (outside any window with them), four close together.
+    for (const std::size_t i : {10, 40, 70, 900, 905, 910, 915}) {
+        task.work[i] = 1'500'000;
+    }
+    clock.lateness_[300] = 3'000'000;  // a late wake-up: not a work overrun
+    RealtimeLoop loop(task, options, &clock);
+    loop.runCycles(1000);
+    std::size_t first_flagged = 0;
+    for (std::size_t i = 0; i < task.timings.size(); ++i) {
+        if (task.timings[i].overrunning) {
+            first_flagged = i;
+            break;
+        }
+    }
+    ASSERT_GT(first_flagged, 0U) << "never flagged";
+    // The fourth of the close ones (cycle 915) is one more than the limit within the window:
+    // the flag comes with the cycle after it and stays.
+    const std::size_t fourth = [&] {
+        std::size_t k = 0;
+        for (std::size_t i = 0; i < task.timings.size(); ++i) {
+            if (task.timings[i].index == 915) {
+                k = i;
+            }
+        }
+        return k;
+    }();
+    EXPECT_EQ(first_flagged, fourth + 1);
+    for (std::size_t i = first_flagged; i < task.timings.size(); ++i) {
+        ASSERT_TRUE(task.timings[i].overrunning) << i;
+    }
+    EXPECT_EQ(loop.statistics().work_overruns, 7U);
+}
+
 }  // namespace
 }  // namespace needlesteer

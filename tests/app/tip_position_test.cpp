@@ -1,0 +1,99 @@
+// Where the tip is (issue 9): during an insertion the console watches its belief of the tip
+// (the model tip, restarted by every correction). Outside the workspace or inside an
+// obstacle the motion stops with a latched fault; inside an obstacle's safety margin the
+// operator is warned once. The cases are made by editing the scene under the needle.
+#include <gtest/gtest.h>
+#include <QSignalSpy>
+#include <QStandardPaths>
+#include <QTest>
+
+#include "app/console/main_window.h"
+
+namespace needlesteer::console {
+namespace {
+
+class TipPositionTest : public ::testing::Test {
+  protected:
+    void SetUp() override {
+        QStandardPaths::setTestModeEnabled(true);
+        RigConfig config;
+        config.robot.simulation_speed = 25.0;
+        window = std::make_unique<MainWindow>(composeConsole(config, QString()));
+        window->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window.get()));
+        sessions = std::filesystem::temp_directory_path() /
+                   ("needlesteer-tip-test-" + std::to_string(QCoreApplication::applicationPid()));
+        window->procedure()->setSessionFolder(sessions);
+        window->action("plan")->trigger();
+        QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
+        window->action("start")->trigger();
+        ASSERT_EQ(window->procedure()->phase(), RunPhase::Inserting);
+        QTRY_VERIFY_WITH_TIMEOUT(
+            window->procedure()->digest().latest() &&
+                window->procedure()->digest().latest()->insertion_depth_mm > 3.0,
+            20000);
+    }
+    void TearDown() override {
+        window->procedure()->stop();
+        window->document()->markSaved(QString());
+        window.reset();
+        std::filesystem::remove_all(sessions);
+    }
+    Eigen::Vector2d tip() const {
+        const auto& s = *window->procedure()->digest().latest();
+        return {s.model_tip_x_mm, s.model_tip_y_mm};
+    }
+    QString banner() const { return window->noticeBanner()->text(); }
+
+    std::unique_ptr<MainWindow> window;
+    std::filesystem::path sessions;
+};
+
+TEST_F(TipPositionTest, ATipOutsideTheWorkspaceStopsTheMotion) {
+    const Eigen::Vector2d t = tip();
+    // The operator redraws the workspace below the needle: the tip is now 3 mm outside it.
+    ASSERT_TRUE(window->document()->setWorkspace(
+        Workspace::rect(t.x() - 40.0, t.y() + 3.0, t.x() + 40.0, t.y() + 150.0)));
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Faulted, 2000);
+    EXPECT_NE(banner().indexOf(QStringLiteral("left the workspace")), -1) << banner().toStdString();
+    const double depth = window->procedure()->digest().latest()->insertion_depth_mm;
+    QTest::qWait(300);
+    EXPECT_NEAR(window->procedure()->digest().latest()->insertion_depth_mm, depth, 0.05)
+        << "the arm holds";
+}
+
+TEST_F(TipPositionTest, ATipInsideAnObstacleStopsTheMotion) {
+    ASSERT_TRUE(window->document()->addObstacle({"bubble", Circle{tip(), 2.0}}));
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Faulted, 2000);
+    EXPECT_NE(banner().indexOf(QStringLiteral("entered the obstacle 'bubble'")), -1)
+        << banner().toStdString();
+}
+
+TEST_F(TipPositionTest, ATipInsideASafetyMarginWarnsOnceAndGoesOn) {
+    ASSERT_TRUE(window->document()->setSafetyMargin(2.0));
+    const double margin = 2.0;
+    // An obstacle beside the needle, its rim half the margin from the tip.
+    // The replanning this edit starts may show its own banner after ours: watch the notices.
+    QSignalSpy notices(window->procedure(), &ProcedureController::notice);
+    const Eigen::Vector2d centre = tip() + Eigen::Vector2d(3.0 + 0.5 * margin, 0.0);
+    ASSERT_TRUE(window->document()->addObstacle({"vessel-2", Circle{centre, 3.0}}));
+    const auto warnings = [&notices] {
+        int n = 0;
+        for (const QList<QVariant>& args : notices) {
+            if (args.at(1).toString() == QStringLiteral("near-obstacle")) {
+                ++n;
+                EXPECT_NE(args.at(2).toString().indexOf(QStringLiteral("inside its safety margin")),
+                          -1)
+                    << args.at(2).toString().toStdString();
+            }
+        }
+        return n;
+    };
+    QTRY_VERIFY_WITH_TIMEOUT(warnings() >= 1, 2000);
+    QTest::qWait(300);
+    EXPECT_EQ(warnings(), 1) << "once, not every tick";
+    EXPECT_NE(window->procedure()->phase(), RunPhase::Faulted);
+}
+
+}  // namespace
+}  // namespace needlesteer::console
