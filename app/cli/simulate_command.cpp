@@ -47,6 +47,9 @@ Arguments simulateArguments() {
         .option("all-frames", false,
                 "tracking: render and track every camera frame, even those in which the "
                 "needle has not advanced 0.1 mm")
+        .option("inject", true,
+                "faults in simulated time: stuck-joint:J@T, encoder-noise:DEG@T+D, "
+                "latency:MS@T+D (comma-separated)")
         .option("help", false, "show this help");
     return a;
 }
@@ -135,6 +138,13 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
             options.keep_traces = true;
         }
         options.stop_without_safe_path = a.has("stop-without-safe-path");
+        if (const auto inject = a.value("inject")) {
+            try {
+                options.injections = sim::parseInjectedFaults(*inject);
+            } catch (const std::invalid_argument& e) {
+                throw UsageError(std::string("simulate: ") + e.what());
+            }
+        }
         if (a.has("all-frames")) {
             options.min_frame_depth_step_mm = 0.0;
         }

@@ -117,6 +117,7 @@ public:
         if (!robot_.configure() || !robot_.activate()) {
             throw std::runtime_error("the simulated rig refused to configure or activate");
         }
+        applyInjectedFaults(options.injections, rig_.viper());
         kappa_identified_ = scenario_.needle.kappa_max_per_mm;
         result_.feedback = options.feedback;
         result_.seed = options.seed;

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "app/sim/fault_injection.h"
 #include "core/scenario/scenario.h"
 
 // `needlesteer simulate`: the seed's experiment (section VI-B) in simulated time. The whole
@@ -49,6 +50,8 @@ struct SimulationOptions {
     // 0 processes every frame (`--all-frames`).
     double min_frame_depth_step_mm = 0.1;
     double max_frame_gap_s = 2.0;
+    // Faults injected into the simulated rig (--inject, fault_injection.h).
+    std::vector<InjectedFault> injections;
 };
 
 // One millimetre of insertion, for the plots of docs/results.md.

@@ -27,7 +27,10 @@ using test::drag;
 
 RigConfig fastRig() {
     RigConfig c;
-    c.robot.simulation_speed = 10.0;  // the same control cycle, in simulated time x10
+    // The same control cycle in simulated time x5: the GUI drains the 4096-sample channel
+    // at 30 Hz, and x5 leaves 0.8 s of slack for a GUI stalled by a loaded machine (at x10,
+    // 0.4 s, ctest -j2 dropped samples now and then).
+    c.robot.simulation_speed = 5.0;
     // 540 deg/s (T_rot = 0.67 s), under joint 6's 600 deg/s limit: at 600 the servo's
     // overshoot tripped the joint speed fault at once, which the silent QTRY_* of QtTest hid.
     c.duty_cycle.omega_ref_deg_s = 540;
@@ -123,6 +126,15 @@ TEST_F(InsertionTest, TwoTipCorrectionsBringTheNeedleToTheTarget) {
     std::filesystem::remove_all(sessions);
     window->procedure()->setSessionFolder(sessions);
     QSignalSpy saved(window->procedure(), &ProcedureController::sessionSaved);
+    // The samples the console had when the insertion ended (its session closes in that same
+    // tick; the held arm's telemetry that follows belongs to no session).
+    std::size_t samples_at_end = 0;
+    QObject::connect(window->procedure(), &ProcedureController::phaseChanged, window.get(),
+                     [this, &samples_at_end](RunPhase phase, const QString&) {
+                         if (phase == RunPhase::Done && samples_at_end == 0) {
+                             samples_at_end = samples.size();
+                         }
+                     });
     const Eigen::Vector2d target(50.0, 95.0);
     drawScenario(target);
     planAndStart();
@@ -151,7 +163,8 @@ TEST_F(InsertionTest, TwoTipCorrectionsBringTheNeedleToTheTarget) {
         SessionReader session(files.front());
         EXPECT_EQ(session.info().state, SessionState::Complete);
         EXPECT_EQ(session.info().source, "console");
-        EXPECT_EQ(session.telemetryCount(), samples.size());
+        ASSERT_GT(samples_at_end, 0U);
+        EXPECT_EQ(session.telemetryCount(), samples_at_end);
         int tip_updates = 0, plans = 0;
         for (const SessionEvent& e : session.events()) {
             tip_updates += e.kind == EventKind::TipUpdate ? 1 : 0;

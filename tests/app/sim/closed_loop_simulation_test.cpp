@@ -153,5 +153,44 @@ TEST(ClosedLoopSimulation, ARecordedRunIsACompleteSessionWithEveryCycleAndEvent)
     std::filesystem::remove_all(dir);
 }
 
+// Fault injection in the simulated rig (issue 9, `simulate --inject`): each fault ends the
+// run in the control loop's fault within about a second of simulated time, with the needle
+// stopped where it was.
+TEST(ClosedLoopSimulation, EveryInjectedFaultEndsInTheLoopsFaultWithinASecond) {
+    const Scenario s = example("paper-single-arc");
+    for (const char* spec : {"stuck-joint:2@20", "encoder-noise:0.5@20+1", "latency:80@20+2"}) {
+        SimulationOptions options;
+        options.injections = parseInjectedFaults(spec);
+        const SimulationResult r = simulateInsertion(s, options);
+        EXPECT_EQ(r.end_reason.rfind("fault: ", 0), 0U) << spec << ": " << r.end_reason;
+        EXPECT_GE(r.sim_time_s, 20.0) << spec;
+        EXPECT_LT(r.sim_time_s, 21.5) << spec;
+        EXPECT_FALSE(r.reached) << spec;
+    }
+    SimulationOptions clean;
+    EXPECT_EQ(simulateInsertion(s, clean).end_reason, "plan_complete");
+}
+
+TEST(FaultInjection, BadSpecificationsNameWhatIsWrong) {
+    const auto error = [](const std::string& spec) {
+        try {
+            parseInjectedFaults(spec);
+        } catch (const std::invalid_argument& e) {
+            return std::string(e.what());
+        }
+        return std::string("accepted");
+    };
+    EXPECT_NE(error("stuck-joint:9@1").find("joint 9; expected 1 to 6"), std::string::npos);
+    EXPECT_NE(error("latency:80@20").find("no duration"), std::string::npos);
+    EXPECT_NE(error("jam:1@2+3").find("unknown fault 'jam'"), std::string::npos);
+    EXPECT_NE(error("encoder-noise:x@1+1").find("the noise 'x' is not a number"), std::string::npos);
+    EXPECT_NE(error("").find("nothing to inject"), std::string::npos);
+    const auto two = parseInjectedFaults("stuck-joint:3@1.5,latency:20@2+0.5");
+    ASSERT_EQ(two.size(), 2U);
+    EXPECT_EQ(two[0].joint, 2);
+    EXPECT_DOUBLE_EQ(two[1].magnitude, 0.02);
+    EXPECT_DOUBLE_EQ(two[1].for_s, 0.5);
+}
+
 }  // namespace
 }  // namespace needlesteer::sim
