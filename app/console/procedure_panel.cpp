@@ -182,10 +182,6 @@ void ProcedurePanel::setLink(const QString& text) {
     findChild<QLabel*>(QStringLiteral("link"))->setText(text);
 }
 
-QString ProcedurePanel::linkText() const {
-    return findChild<QLabel*>(QStringLiteral("link"))->text();
-}
-
 void ProcedurePanel::setCamera(const QString& source) {
     findChild<QLabel*>(QStringLiteral("camera"))->setText(source);
 }

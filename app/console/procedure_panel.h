@@ -32,7 +32,6 @@ public:
     // The link to a remote controller: "connected, 0.4 ms", "down: ..."; in-process: said so.
     void setLink(const QString& text);
     void setSlicer(const QString& text);  // the 3D Slicer server's address and clients
-    QString linkText() const;
     void clearTelemetry();
     // The camera: which source and calibration, its measured rate and the time to rectify
     // and track a frame, and what the tracker is doing.

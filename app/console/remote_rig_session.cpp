@@ -42,13 +42,7 @@ std::string RemoteRigSession::faultDescription(std::uint32_t fault_flags) const 
     if (const auto status = rig_->status(); status && !status->fault.empty()) {
         return "the controller reports: " + status->fault;
     }
-    std::string text;
-    for (const Fault f : kAllFaults) {
-        if (hasFault(fault_flags, f)) {
-            text += (text.empty() ? "" : ", ") + std::string(toString(f));
-        }
-    }
-    return "the controller reports a fault: " + text;
+    return "the controller reports a fault: " + faultNames(fault_flags);
 }
 
 std::optional<std::string> RemoteRigSession::linkProblem() const {

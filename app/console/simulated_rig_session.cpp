@@ -202,12 +202,7 @@ std::size_t SimulatedRigSession::drainTelemetry(std::vector<TelemetrySample>& ou
 }
 
 std::string SimulatedRigSession::faultDescription(std::uint32_t fault_flags) const {
-    std::string text;
-    for (const Fault f : kAllFaults) {
-        if (hasFault(fault_flags, f)) {
-            text += (text.empty() ? "" : ", ") + std::string(toString(f));
-        }
-    }
+    const std::string text = faultNames(fault_flags);
     return text.empty() ? std::string("unknown fault") : "The control loop stopped the motion: " + text + ".";
 }
 

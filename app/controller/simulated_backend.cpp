@@ -84,16 +84,6 @@ struct RigRun {
     RealtimeLoop runner;
 };
 
-std::string describeFaults(std::uint32_t flags) {
-    std::string text;
-    for (const Fault f : kAllFaults) {
-        if (hasFault(flags, f)) {
-            text += (text.empty() ? "" : ", ") + std::string(toString(f));
-        }
-    }
-    return text;
-}
-
 class SimulatedBackend : public ControllerBackend {
   public:
     SimulatedBackend(Scenario scenario, const ControllerOptions& options, EventLog& log)
@@ -173,7 +163,7 @@ class SimulatedBackend : public ControllerBackend {
     link::BackendStatus status() const override {
         link::BackendStatus s;
         s.fault_flags = latest_.fault_flags;
-        s.fault = describeFaults(latest_.fault_flags);
+        s.fault = faultNames(latest_.fault_flags);
         // The FSM stops at once when the schedule's end depth is reached (Fig. 5 STOP).
         s.insertion_done = schedule_end_mm_ > 0.0 &&
                            latest_.insertion_depth_mm >= schedule_end_mm_ - 1e-6 &&

@@ -85,17 +85,6 @@ std::vector<Eigen::Vector2d> samplePlan(const Plan& plan) {
     return points;
 }
 
-std::string faultText(std::uint32_t faults) {
-    std::string text;
-    for (std::uint32_t bit = 1; bit != 0; bit <<= 1) {
-        if ((faults & bit) != 0) {
-            text += (text.empty() ? "" : ", ");
-            text += toString(static_cast<Fault>(bit));
-        }
-    }
-    return text;
-}
-
 constexpr double kStopLookaheadMm = 3.0;
 
 // The closed loop of one run; see the header. Owns the rig, the steering loop and the
@@ -201,7 +190,7 @@ public:
         result_.insertion_depth_mm = loop_.lastSample().insertion_depth_mm;
         score();
         if (cycle_.faults() != 0) {
-            record(faultEvent(t_, faultText(cycle_.faults()), result_.end_reason));
+            record(faultEvent(t_, faultNames(cycle_.faults()), result_.end_reason));
         }
         record(runEvent(t_, EventKind::Stop, result_.end_reason, result_.final_error_mm));
         if (recording_) {
@@ -421,7 +410,7 @@ private:
     // phantom's workspace, on a fault, or at the hard time limit.
     void checkEnd(double depth) {
         if (cycle_.faults() != 0) {
-            result_.end_reason = "fault: " + faultText(cycle_.faults());
+            result_.end_reason = "fault: " + faultNames(cycle_.faults());
         } else if (cycle_.insertionComplete() || depth >= plan_.endDepthMm()) {
             result_.end_reason = "plan_complete";
         } else if (depth >= scenario_.needle.max_depth_mm) {

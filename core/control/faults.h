@@ -1,5 +1,8 @@
 #pragma once
 
+#include <cstdio>
+#include <string>
+
 #include <cstdint>
 
 // Faults of the steering control, as the bit set TelemetrySample::fault_flags carries. Any
@@ -62,5 +65,24 @@ inline constexpr Fault kAllFaults[] = {
     Fault::EmergencyStop,      Fault::RobotFault, Fault::SpinIncomplete, Fault::DepthLimit,
     Fault::InvalidMeasurement, Fault::TaskError,  Fault::LoopOverrun,
 };
+
+// "following error, joint limit": the names of the known bits of `flags`, in kAllFaults'
+// order, with any bit this version does not know as "other 0x...". Empty for no fault.
+inline std::string faultNames(std::uint32_t flags) {
+    std::string names;
+    std::uint32_t known = 0;
+    for (const Fault f : kAllFaults) {
+        if (hasFault(flags, f)) {
+            names += (names.empty() ? "" : ", ") + std::string(toString(f));
+        }
+        known |= faultBit(f);
+    }
+    if ((flags & ~known) != 0) {
+        char hex[16];
+        std::snprintf(hex, sizeof hex, "0x%x", static_cast<unsigned>(flags & ~known));
+        names += (names.empty() ? "other " : ", other ") + std::string(hex);
+    }
+    return names;
+}
 
 }  // namespace needlesteer

@@ -28,19 +28,8 @@ std::string hexFlags(std::uint32_t flags) {
     return text;
 }
 
-// "following error, joint limit" for the known bits of `flags`, and the rest in hex.
-std::string faultNames(std::uint32_t flags) {
-    std::string names;
-    std::uint32_t known = 0;
-    for (const Fault f : kAllFaults) {
-        if (hasFault(flags, f)) {
-            names += (names.empty() ? "" : ", ") + std::string(toString(f));
-        }
-        known |= faultBit(f);
-    }
-    if (flags & ~known) {
-        names += (names.empty() ? "other " : ", other ") + hexFlags(flags & ~known);
-    }
+std::string faultNamesOrNone(std::uint32_t flags) {
+    const std::string names = faultNames(flags);
     return names.empty() ? "none" : names;
 }
 
@@ -240,10 +229,10 @@ void Recorder::writeFaultTransition(const TelemetrySample& sample) {
         const std::uint32_t cleared = last_fault_flags_ & ~sample.fault_flags;
         std::string message = "control faults " + hexFlags(sample.fault_flags) + ":";
         if (raised) {
-            message += " raised " + faultNames(raised) + ";";
+            message += " raised " + faultNamesOrNone(raised) + ";";
         }
         if (cleared) {
-            message += " cleared " + faultNames(cleared) + ";";
+            message += " cleared " + faultNamesOrNone(cleared) + ";";
         }
         writer_->writeEvent(faultEvent(sample.t_s, "fault_flags", message));
         events_written_.fetch_add(1, std::memory_order_relaxed);

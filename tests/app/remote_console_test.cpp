@@ -73,8 +73,10 @@ class RemoteConsoleTest : public ::testing::Test {
 };
 
 TEST_F(RemoteConsoleTest, AnInsertionOnTheRemoteControllerRunsToTheEndAndIsRecorded) {
-    EXPECT_TRUE(window->procedurePanel()->linkText().startsWith(QStringLiteral("connected")))
-        << window->procedurePanel()->linkText().toStdString();
+    EXPECT_TRUE(window->procedurePanel()
+                    ->valueText(QStringLiteral("link"))
+                    .startsWith(QStringLiteral("connected")))
+        << window->procedurePanel()->valueText(QStringLiteral("link")).toStdString();
     QSignalSpy saved(window->procedure(), &ProcedureController::sessionSaved);
     planAndStart();
     const double length = window->procedure()->currentPlan()->path_length_mm;
@@ -105,10 +107,13 @@ TEST_F(RemoteConsoleTest, TheConsolePausesWithANoticeWhenTheControllerDies) {
     EXPECT_EQ(window->noticeBanner()->currentKey(), QStringLiteral("link"));
     EXPECT_NE(window->noticeBanner()->text().indexOf(QStringLiteral("controller")), -1)
         << window->noticeBanner()->text().toStdString();
-    QTRY_VERIFY_WITH_TIMEOUT(
-        window->procedurePanel()->linkText().startsWith(QStringLiteral("down")) ||
-            window->procedurePanel()->linkText().startsWith(QStringLiteral("reconnecting")),
-        5000);
+    QTRY_VERIFY_WITH_TIMEOUT(window->procedurePanel()
+                                     ->valueText(QStringLiteral("link"))
+                                     .startsWith(QStringLiteral("down")) ||
+                                 window->procedurePanel()
+                                     ->valueText(QStringLiteral("link"))
+                                     .startsWith(QStringLiteral("reconnecting")),
+                             5000);
 }
 
 }  // namespace
