@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs what is missing, builds, and runs the whole test suite: the unit tests under
-# AddressSanitizer + UndefinedBehaviorSanitizer first, then every test (unit, GUI on the
-# offscreen platform, packaging) on the release build. The last lines are ctest's summary.
+# AddressSanitizer + UndefinedBehaviorSanitizer first, the threaded tests (control loop,
+# steering loop, link, recorder, controller process) under ThreadSanitizer next, then every
+# test (unit, GUI on the offscreen platform, packaging) on the release build. The last
+# lines are ctest's summary.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 scripts/install-deps.sh
@@ -11,6 +13,10 @@ jobs=$(nproc)
 cmake --preset asan >/dev/null
 cmake --build --preset asan -j "$jobs"
 ctest --preset asan -j "$jobs"
+
+cmake --preset tsan >/dev/null
+cmake --build --preset tsan -j "$jobs"
+ctest --preset tsan -j "$jobs"
 
 cmake --preset release >/dev/null
 cmake --build --preset release -j "$jobs"

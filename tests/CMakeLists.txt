@@ -99,3 +99,10 @@ set_tests_properties(packaging/deb PROPERTIES LABELS packaging TIMEOUT 900 RUN_S
 # `cmake --build --preset asan` builds only what the asan test run needs.
 get_property(unit_tests GLOBAL PROPERTY NEEDLESTEER_TESTS_unit)
 add_custom_target(unit_tests DEPENDS ${unit_tests})
+# `cmake --build --preset tsan` builds only the threaded tests the tsan run takes: the control
+# loop and its channels, the steering loop, the link, the recorder and the controller process.
+# The console's threads (planner worker, camera pipeline) talk through Qt's queued
+# connections, whose futex-based QMutex ThreadSanitizer cannot see in Debian's
+# uninstrumented Qt; docs/safety.md "Sanitizers" says how they are covered instead.
+add_custom_target(threaded_tests DEPENDS
+    test_hw_rt test_hw_robot test_hw_link test_hw_recording test_app_controller)

@@ -37,6 +37,7 @@ bool EventLog::openFile(const std::string& path, std::string& error) {
 
 void EventLog::write(const std::string& line) {
     const std::string stamped = timestamp() + " needlesteer-controller: " + line + "\n";
+    const std::lock_guard<std::mutex> lock(mutex_);
     err_ << stamped << std::flush;
     if (file_.is_open()) {
         file_ << stamped << std::flush;

@@ -75,16 +75,22 @@ private:
 // The latest value wins: a single slot the producer overwrites (for references such as the
 // current schedule, where only the newest matters). Lock-free with a sequence counter;
 // the consumer reads a consistent copy or retries.
+//
+// The seqlock orders its data through the bytes themselves rather than through stand-alone
+// fences: every byte is stored with release and loaded with acquire. A reader that sees any
+// byte of a newer write therefore also sees that write's odd sequence number, and its
+// closing check fails (Boehm, "Can seqlocks get along with programming language memory
+// models?", 2012, the acquire-load variant). ThreadSanitizer models these orderings (it
+// does not model fences), and on x86 both are plain moves, so it costs nothing there.
 template <typename T>
 class LatestValue {
     static_assert(std::is_trivially_copyable_v<T>, "values must be trivially copyable");
 
 public:
     void publish(const T& value) noexcept {
-        const unsigned seq = seq_.load(std::memory_order_relaxed);
-        seq_.store(seq + 1, std::memory_order_relaxed);  // odd: writing
-        std::atomic_thread_fence(std::memory_order_release);
-        copyIn(value);
+        const unsigned seq = seq_.load(std::memory_order_relaxed);  // one producer
+        seq_.store(seq + 1, std::memory_order_relaxed);              // odd: writing
+        copyIn(value);  // release stores: each publishes the odd number above
         seq_.store(seq + 2, std::memory_order_release);  // even: stable
     }
 
@@ -98,8 +104,7 @@ public:
             if (before & 1U) {
                 continue;  // a write is in progress
             }
-            T copy = copyOut();
-            std::atomic_thread_fence(std::memory_order_acquire);
+            T copy = copyOut();  // acquire loads: a newer byte makes the check below fail
             if (seq_.load(std::memory_order_relaxed) == before) {
                 last_seen = before;
                 return copy;
@@ -108,18 +113,18 @@ public:
     }
 
 private:
-    // Byte-wise atomic copies keep the seqlock free of data races (ThreadSanitizer-clean).
+    // Byte-wise atomic copies keep the seqlock free of data races.
     void copyIn(const T& value) noexcept {
         const auto* src = reinterpret_cast<const unsigned char*>(&value);
         for (std::size_t i = 0; i < sizeof(T); ++i) {
-            bytes_[i].store(src[i], std::memory_order_relaxed);
+            bytes_[i].store(src[i], std::memory_order_release);
         }
     }
     T copyOut() const noexcept {
         T value;
         auto* dst = reinterpret_cast<unsigned char*>(&value);
         for (std::size_t i = 0; i < sizeof(T); ++i) {
-            dst[i] = bytes_[i].load(std::memory_order_relaxed);
+            dst[i] = bytes_[i].load(std::memory_order_acquire);
         }
         return value;
     }
