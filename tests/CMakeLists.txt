@@ -91,6 +91,19 @@ add_test(NAME cli/plan_entry_in_obstacle_exits_1 COMMAND sh -c
 set_tests_properties(cli/plan_bad_scenario_exits_2 cli/plan_entry_in_obstacle_exits_1
     PROPERTIES LABELS cli)
 
+# `needlesteer soak` (issue 9): a short soak through the real executable, every example and
+# feedback mode with a random fault each; it exits 1 on any run that moved while held, did not
+# zero its commands within a cycle, or left a fault out of its session. docs/safety.md "Soak"
+# has the 10-minute run.
+add_test(NAME cli/soak_short COMMAND needlesteer soak
+    ${PROJECT_SOURCE_DIR}/resources/scenarios/paper-single-arc.json
+    ${PROJECT_SOURCE_DIR}/resources/scenarios/obstacle-detour.json
+    ${PROJECT_SOURCE_DIR}/resources/scenarios/moving-target.json
+    ${PROJECT_SOURCE_DIR}/resources/scenarios/narrow-gap.json
+    --runs 12 --minutes 5 --jobs 2 --seed 100 --record soak_short_sessions)
+set_tests_properties(cli/soak_short PROPERTIES LABELS cli TIMEOUT 600
+    PASS_REGULAR_EXPRESSION "\"runs\": 12,[^}]*")
+
 # Builds the .deb and checks its control file and file list (tests/packaging/check_deb.sh).
 add_test(NAME packaging/deb
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/packaging/check_deb.sh" "${PROJECT_BINARY_DIR}")

@@ -12,6 +12,7 @@ int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostr
 int runSessions(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int runReview(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runSoak(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int runKinematics(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int runPlan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
@@ -24,6 +25,8 @@ const std::vector<Command>& commands() {
         {"plan", "plan a path of circular arcs with the Arc-based RRT (JSON, SVG)", runPlan},
         {"simulate", "run simulated closed-loop insertions (none, operator or tracking feedback)",
          runSimulate},
+        {"soak", "repeated simulated insertions with random faults, checking the safe stop",
+         runSoak},
         {"sessions", "list the recorded sessions of a folder with their summary", runSessions},
         {"export", "export a recorded session as CSV files or an MCAP file", runExport},
         {"review", "replay a recorded session: video, overlays, plots, events", runReview},

@@ -3,9 +3,9 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <filesystem>
 #include <atomic>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <mutex>
 #include <ostream>
@@ -39,8 +39,7 @@ Arguments simulateArguments() {
         .option("json", false, "one JSON object per run, then a summary line with --runs")
         .option("realtime", false, "pace the simulation to the wall clock")
         .option("jobs", true, "parallel runs (default: all cores)")
-        .option("plot", true,
-                "write a PNG of the runs: paths on the plane and error against depth")
+        .option("plot", true, "write a PNG of the runs: paths on the plane and error against depth")
         .option("stop-without-safe-path", false,
                 "stop when no path is found and the last plan would reach an obstacle within "
                 "3 mm")
@@ -48,8 +47,13 @@ Arguments simulateArguments() {
                 "tracking: render and track every camera frame, even those in which the "
                 "needle has not advanced 0.1 mm")
         .option("inject", true,
-                "faults in simulated time: stuck-joint:J@T, encoder-noise:DEG@T+D, "
-                "latency:MS@T+D (comma-separated)")
+                "faults: stuck-joint:J@T, encoder-noise:DEG@T+D, latency:MS@T+D, "
+                "drop-frames:PCT@T+D, frozen-camera@T+D, planner-hang@T+D, stop@T "
+                "(comma-separated; T in s, or Tmm of depth; D in s), or random (one per run, "
+                "drawn from its seed)")
+        .option("stall-policy", true,
+                "a camera silent for 1 s: pause (default; ends the run) or continue on the "
+                "model")
         .option("help", false, "show this help");
     return a;
 }
@@ -79,7 +83,12 @@ nlohmann::json toJson(const sim::SimulationResult& r) {
             {"collided", r.collided},
             {"sim_time_s", r.sim_time_s},
             {"wall_time_s", r.wall_time_s},
-            {"end_reason", r.end_reason}};
+            {"end_reason", r.end_reason},
+            {"injected", r.injected},
+            {"faults", r.faults},
+            {"stop_cycles", r.stop_cycles},
+            {"hold_joint_motion_deg", r.hold_joint_motion_deg},
+            {"hold_depth_change_mm", r.hold_depth_change_mm}};
 }
 
 }  // namespace
@@ -92,6 +101,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
     Scenario scenario;
     long runs = 1;
     long jobs = 1;
+    bool random_injection = false;
     try {
         a.parse(args);
         if (a.has("help")) {
@@ -121,8 +131,8 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
             std::error_code ec;
             std::filesystem::create_directories(record_dir, ec);
             if (ec || !std::filesystem::is_directory(record_dir)) {
-                throw UsageError("simulate: --record: cannot create the directory " + *dir +
-                                 " (" + ec.message() + "); expected a writable directory");
+                throw UsageError("simulate: --record: cannot create the directory " + *dir + " (" +
+                                 ec.message() + "); expected a writable directory");
             }
         }
         scenario = loadScenarioFile(a.positional().front());
@@ -138,7 +148,16 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
             options.keep_traces = true;
         }
         options.stop_without_safe_path = a.has("stop-without-safe-path");
-        if (const auto inject = a.value("inject")) {
+        if (const auto policy = a.value("stall-policy")) {
+            if (*policy != "pause" && *policy != "continue") {
+                throw UsageError("simulate: --stall-policy expects pause or continue, got '" +
+                                 *policy + "'");
+            }
+            options.continue_on_camera_stall = *policy == "continue";
+        }
+        if (const auto inject = a.value("inject"); inject && *inject == "random") {
+            random_injection = true;
+        } else if (inject) {
             try {
                 options.injections = sim::parseInjectedFaults(*inject);
             } catch (const std::invalid_argument& e) {
@@ -169,11 +188,15 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         for (long i = next++; i < runs; i = next++) {
             sim::SimulationOptions o = options;
             o.seed = options.seed + static_cast<std::uint64_t>(i);
+            if (random_injection) {
+                // Somewhere along the way to the target: its distance from the entry.
+                o.injections = {sim::randomInjectedFault(
+                    o.seed, (scenario.target.position - scenario.entry.position).norm())};
+            }
             if (!record_dir.empty()) {
-                o.record_file =
-                    sim::simulationSessionFile(record_dir, scenario.name,
-                                               sim::toString(o.feedback), o.seed)
-                        .string();
+                o.record_file = sim::simulationSessionFile(record_dir, scenario.name,
+                                                           sim::toString(o.feedback), o.seed)
+                                    .string();
             }
             try {
                 results[static_cast<std::size_t>(i)] = sim::simulateInsertion(scenario, o);
@@ -220,7 +243,8 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
                 << std::setprecision(2) << r.final_error_mm << " mm, "
                 << (r.reached ? "reached" : "not reached") << ", " << r.updates << " updates, "
                 << r.replans << " replans, depth " << r.insertion_depth_mm << " mm, end "
-                << r.end_reason << (r.collided ? ", COLLIDED" : "") << ", " << r.sim_time_s
+                << r.end_reason << (r.collided ? ", COLLIDED" : "")
+                << (r.injected.empty() ? "" : ", injected " + r.injected) << ", " << r.sim_time_s
                 << " s simulated in " << r.wall_time_s << " s\n";
         }
     }

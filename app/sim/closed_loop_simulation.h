@@ -52,6 +52,14 @@ struct SimulationOptions {
     double max_frame_gap_s = 2.0;
     // Faults injected into the simulated rig (--inject, fault_injection.h).
     std::vector<InjectedFault> injections;
+    // A camera silent for 1 s (the console's kCameraStallMs) pauses the insertion, which ends
+    // the run, as camera.stall_policy "pause" does; true goes on on the model with a warning
+    // ("continue").
+    bool continue_on_camera_stall = false;
+    // After the insertion ends: how long the loop goes on holding the arm (STOP), and from when
+    // its motion is measured (the servo's deceleration from the insertion velocity first).
+    double hold_s = 1.0;
+    double settle_s = 0.25;
 };
 
 // One millimetre of insertion, for the plots of docs/results.md.
@@ -80,6 +88,16 @@ struct SimulationResult {
     bool collided = false;
     double sim_time_s = 0.0;
     double wall_time_s = 0.0;
+    // Issue 9: the faults injected (in the --inject syntax), every fault the watchdogs
+    // reported (the control loop's latched faults, camera_stall, planner_timeout; each also a
+    // fault event of the session), and the arm once the insertion ended: control cycles until
+    // the commanded insertion and spin were both zero, then the true joints' largest motion
+    // and the true needle depth's change over the hold after settle_s.
+    std::string injected;
+    std::vector<std::string> faults;
+    int stop_cycles = 0;
+    double hold_joint_motion_deg = 0.0;
+    double hold_depth_change_mm = 0.0;
     std::vector<SimulationTracePoint> trace;         // with keep_traces
     std::vector<std::vector<Eigen::Vector2d>> plans;  // every plan in force, sampled (traces)
 };

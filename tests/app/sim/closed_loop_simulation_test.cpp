@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include <filesystem>
 #include <unistd.h>
+#include <filesystem>
 
 #include "core/scenario/scenario_loader.h"
 #include "core/session/session_reader.h"
@@ -134,8 +134,9 @@ TEST(ClosedLoopSimulation, ARecordedRunIsACompleteSessionWithEveryCycleAndEvent)
         EXPECT_EQ(session.info().source, "simulate");
         ASSERT_TRUE(session.info().final_error_mm.has_value());
         EXPECT_NEAR(*session.info().final_error_mm, r.final_error_mm, 1e-9);
-        // One sample per 1 ms cycle of the insertion, plus the final stop cycle.
-        EXPECT_NEAR(static_cast<double>(session.telemetryCount()), r.sim_time_s * 1000.0, 2.0);
+        // One sample per 1 ms cycle of the insertion, plus the hold after it (hold_s).
+        EXPECT_NEAR(static_cast<double>(session.telemetryCount()),
+                    (r.sim_time_s + o.hold_s) * 1000.0, 2.0);
         int tip_updates = 0, plans = 0, starts = 0, stops = 0;
         for (const SessionEvent& e : session.events()) {
             tip_updates += e.kind == EventKind::TipUpdate ? 1 : 0;
@@ -166,6 +167,12 @@ TEST(ClosedLoopSimulation, EveryInjectedFaultEndsInTheLoopsFaultWithinASecond) {
         EXPECT_GE(r.sim_time_s, 20.0) << spec;
         EXPECT_LT(r.sim_time_s, 21.5) << spec;
         EXPECT_FALSE(r.reached) << spec;
+        // Zero commands in the cycle after, and the arm held still (a stuck joint included).
+        EXPECT_EQ(r.stop_cycles, 1) << spec;
+        EXPECT_LT(r.hold_joint_motion_deg, 0.01) << spec;
+        EXPECT_LT(r.hold_depth_change_mm, 0.01) << spec;
+        ASSERT_EQ(r.faults.size(), 1U) << spec;
+        EXPECT_EQ("fault: " + r.faults[0], r.end_reason) << spec;
     }
     SimulationOptions clean;
     EXPECT_EQ(simulateInsertion(s, clean).end_reason, "plan_complete");
@@ -181,9 +188,14 @@ TEST(FaultInjection, BadSpecificationsNameWhatIsWrong) {
         return std::string("accepted");
     };
     EXPECT_NE(error("stuck-joint:9@1").find("joint 9; expected 1 to 6"), std::string::npos);
-    EXPECT_NE(error("latency:80@20").find("no duration"), std::string::npos);
+    EXPECT_NE(error("latency:80@20").find("latency needs a duration"), std::string::npos);
+    EXPECT_NE(error("stop@20+1").find("no duration"), std::string::npos);
+    EXPECT_NE(error("frozen-camera:3@2+1").find("takes no value"), std::string::npos);
+    EXPECT_NE(error("drop-frames:150@2+1").find("150 % of the frames"), std::string::npos);
+    EXPECT_NE(error("stop").find("no start"), std::string::npos);
     EXPECT_NE(error("jam:1@2+3").find("unknown fault 'jam'"), std::string::npos);
-    EXPECT_NE(error("encoder-noise:x@1+1").find("the noise 'x' is not a number"), std::string::npos);
+    EXPECT_NE(error("encoder-noise:x@1+1").find("the noise 'x' is not a number"),
+              std::string::npos);
     EXPECT_NE(error("").find("nothing to inject"), std::string::npos);
     const auto two = parseInjectedFaults("stuck-joint:3@1.5,latency:20@2+0.5");
     ASSERT_EQ(two.size(), 2U);
