@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/common/angles.h"
+#include "core/needle/unicycle_model.h"
 #include "core/scenario/scenario_error.h"
 #include "core/scenario/scenario_loader.h"
 #include "core/scenario/scenario_writer.h"
@@ -221,6 +222,8 @@ void ProcedureController::start() {
     beginRecording();
     digest_.reset();
     measured_tip_.reset();
+    click_fusion_.emplace(document_->scenario().entry.position);
+    fusion_depth_mm_ = 0.0;
     replans_ = 0;
     tip_updates_ = 0;
     fault_latched_ = false;
@@ -283,6 +286,7 @@ void ProcedureController::reset() {
     earlier_plans_.clear();
     digest_.reset();
     measured_tip_.reset();
+    click_fusion_.reset();
     replans_ = 0;
     tip_updates_ = 0;
     fault_latched_ = false;
@@ -304,24 +308,30 @@ void ProcedureController::correctTip(const Configuration& tip) {
                     tr("Plan and Start first; then click the tip and drag along the needle."));
         return;
     }
-    measured_tip_ = tip;
+    // A dragged orientation is degrees off; the chord from the last known point (the entry,
+    // then each correction) with the turn commanded since says more (section VI-B). The
+    // position is the click's.
+    const Configuration applied = click_fusion_ ? click_fusion_->fuse(tip) : tip;
+    measured_tip_ = applied;
     ++tip_updates_;
     const double depth = estimatedDepth();
     const double t = digest_.latest() ? digest_.latest()->t_s : 0.0;
     if (rig_) {
-        rig_->correctTip(tip, depth);
+        rig_->correctTip(applied, depth);
     }
-    emit tipCorrectionApplied(t, tip);
+    emit tipCorrectionApplied(t, applied);
     if (recording_) {
-        recording_->event(tipUpdateEvent(t, tip, "operator"));
+        recording_->event(tipUpdateEvent(t, applied, "operator"));
     }
-    log(LogLevel::Info, tr("Tip correction %1 at depth %2 mm: (%3, %4) mm, %5°.")
+    log(LogLevel::Info, tr("Tip correction %1 at depth %2 mm: (%3, %4) mm, %5° (dragged %6°, "
+                           "fused with the path since the last known point).")
                             .arg(tip_updates_)
                             .arg(depth, 0, 'f', 1)
-                            .arg(tip.position.x(), 0, 'f', 1)
-                            .arg(tip.position.y(), 0, 'f', 1)
+                            .arg(applied.position.x(), 0, 'f', 1)
+                            .arg(applied.position.y(), 0, 'f', 1)
+                            .arg(radToDeg(applied.angle_rad), 0, 'f', 1)
                             .arg(radToDeg(tip.angle_rad), 0, 'f', 1));
-    requestAdaptiveReplan(tip, tr("tip correction"));
+    requestAdaptiveReplan(applied, tr("tip correction"));
 }
 
 void ProcedureController::requestAdaptiveReplan(const Configuration& from, const QString& why,
@@ -381,9 +391,15 @@ void ProcedureController::tick() {
     batch_.clear();
     rig_->drainTelemetry(batch_);
     std::uint32_t faults = 0;
+    const double kappa_max = document_->scenario().needle.kappa_max_per_mm;
     for (const TelemetrySample& s : batch_) {
         digest_.add(s);
         faults |= s.fault_flags;
+        if (click_fusion_) {  // (2): the turn the duty cycle in force commands
+            click_fusion_->addCommanded(s.insertion_depth_mm - fusion_depth_mm_,
+                                        effectiveCurvature(kappa_max, s.dc_reference, s.direction));
+            fusion_depth_mm_ = s.insertion_depth_mm;
+        }
     }
     if (!batch_.empty()) {
         if (recording_) {

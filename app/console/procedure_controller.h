@@ -20,6 +20,7 @@
 #include "app/console/rig_session.h"
 #include "app/console/run_state.h"
 #include "app/console/telemetry_digest.h"
+#include "core/needle/click_heading_fusion.h"
 #include "core/planning/replan_trigger.h"
 #include "widgets/common/scenario_document.h"
 
@@ -162,6 +163,10 @@ private:
     TelemetryDigest digest_;
     std::vector<TelemetrySample> batch_;
     std::optional<Configuration> measured_tip_;
+    // The heading of each tip correction, fused with the path since the last known point
+    // (core/needle/click_heading_fusion.h); one per insertion, fed from the telemetry.
+    std::optional<ClickHeadingFusion> click_fusion_;
+    double fusion_depth_mm_ = 0.0;
     int replans_ = 0;
     int tip_updates_ = 0;
     bool fault_latched_ = false;
