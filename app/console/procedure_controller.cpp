@@ -70,6 +70,8 @@ QString ProcedureController::scenarioProblem(const Scenario& scenario) {
 Scenario ProcedureController::planningScenario() const {
     Scenario s = document_->scenario();
     s.simulation.reset();  // the planner never sees the simulated truth
+    // The natural curvature tracking has measured, for the planner and the DC mapping (2).
+    s.needle.kappa_max_per_mm *= curvature_ratio_;
     return s;
 }
 
@@ -223,7 +225,9 @@ void ProcedureController::start() {
     digest_.reset();
     measured_tip_.reset();
     click_fusion_.emplace(document_->scenario().entry.position);
-    fusion_depth_mm_ = 0.0;
+    curvature_fit_ = CurvatureRatioEstimator();
+    curvature_ratio_ = 1.0;
+    commanded_depth_mm_ = 0.0;
     replans_ = 0;
     tip_updates_ = 0;
     fault_latched_ = false;
@@ -287,6 +291,8 @@ void ProcedureController::reset() {
     digest_.reset();
     measured_tip_.reset();
     click_fusion_.reset();
+    curvature_fit_ = CurvatureRatioEstimator();
+    curvature_ratio_ = 1.0;
     replans_ = 0;
     tip_updates_ = 0;
     fault_latched_ = false;
@@ -395,10 +401,13 @@ void ProcedureController::tick() {
     for (const TelemetrySample& s : batch_) {
         digest_.add(s);
         faults |= s.fault_flags;
-        if (click_fusion_) {  // (2): the turn the duty cycle in force commands
-            click_fusion_->addCommanded(s.insertion_depth_mm - fusion_depth_mm_,
-                                        effectiveCurvature(kappa_max, s.dc_reference, s.direction));
-            fusion_depth_mm_ = s.insertion_depth_mm;
+        // (2) with the identified kappa_max: the turn the duty cycle in force commands.
+        const double increment = s.insertion_depth_mm - commanded_depth_mm_;
+        const double commanded = effectiveCurvature(kappa_max, s.dc_reference, s.direction);
+        commanded_depth_mm_ = s.insertion_depth_mm;
+        curvature_fit_.addCommanded(increment, commanded);
+        if (click_fusion_) {
+            click_fusion_->addCommanded(increment, commanded);
         }
     }
     if (!batch_.empty()) {

@@ -21,6 +21,7 @@
 #include "app/console/run_state.h"
 #include "app/console/telemetry_digest.h"
 #include "core/needle/click_heading_fusion.h"
+#include "core/needle/curvature_ratio_estimator.h"
 #include "core/planning/replan_trigger.h"
 #include "widgets/common/scenario_document.h"
 
@@ -55,6 +56,8 @@ public:
     int replans() const { return replans_; }
     int tipUpdates() const { return tip_updates_; }
     std::optional<Configuration> measuredTip() const { return measured_tip_; }
+    // The fitted ratio of achieved to identified curvature in force (1 until tracking fits it).
+    double curvatureRatio() const { return curvature_ratio_; }
     // The best estimate of the tip now: the model tip of the control loop, else the entry.
     Configuration estimatedTip() const;
     std::optional<double> distanceToTarget() const;
@@ -133,6 +136,8 @@ private:
     void onPlanned(const PlanOutcome& outcome);
     void acceptAdaptivePlan(const PlanOutcome& outcome);
     // From the tip `from` seen at insertion depth `depth_mm` (negative: the depth now).
+    // Tracking: one more heading for the curvature fit; true when the ratio in force changed.
+    bool learnCurvature(double heading_rad);
     void requestAdaptiveReplan(const Configuration& from, const QString& why, double depth_mm = -1.0);
     void setPhase(const QString& detail);
     // Stops, latches, says what happened and what to do; `code` names it in the session.
@@ -166,7 +171,11 @@ private:
     // The heading of each tip correction, fused with the path since the last known point
     // (core/needle/click_heading_fusion.h); one per insertion, fed from the telemetry.
     std::optional<ClickHeadingFusion> click_fusion_;
-    double fusion_depth_mm_ = 0.0;
+    // With automatic tracking: how much the needle curves against the identified kappa_max
+    // (core/needle/curvature_ratio_estimator.h); the plans use the fitted ratio once found.
+    CurvatureRatioEstimator curvature_fit_;
+    double curvature_ratio_ = 1.0;
+    double commanded_depth_mm_ = 0.0;  // where the commanded turn was last accumulated
     int replans_ = 0;
     int tip_updates_ = 0;
     bool fault_latched_ = false;

@@ -2,6 +2,9 @@
 // camera thread's tracked tip takes the place of the operator's click.
 #include "app/console/procedure_controller.h"
 
+#include <cmath>
+#include <optional>
+
 #include "core/session/event_payloads.h"
 
 namespace needlesteer::console {
@@ -29,7 +32,8 @@ TrackingPrior ProcedureController::trackingPrior() const {
         prior.depth_mm = latest->insertion_depth_mm;
         // (2): the mean curvature the duty cycle in force aims at, signed by the bevel side.
         prior.curvature_per_mm = document_->scenario().needle.kappa_max_per_mm *
-                                 (1.0 - latest->dc_reference) * latest->direction;
+                                 curvature_ratio_ * (1.0 - latest->dc_reference) *
+                                 latest->direction;
     }
     return prior;
 }
@@ -94,15 +98,43 @@ void ProcedureController::onCameraFrame(const ProcessedFrame& frame) {
     if (recording_) {
         recording_->event(tipUpdateEvent(sessionTime(), frame.tip, "tracking"));
     }
-    // Every frame restarts the model tip; only a tip that has left the plan replans.
+    const bool learned = learnCurvature(frame.tip.angle_rad);
+    // Every frame restarts the model tip; only a tip that has left the plan replans, or a
+    // curvature fit that has moved.
     if (!current_plan_ || replanPending()) {
         return;
     }
-    if (trigger_.shouldReplan(frame.tip, depth, planInForce())) {
+    if (learned) {
+        trigger_.replanned(depth, true);
+        requestAdaptiveReplan(frame.tip, tr("a new curvature fit"), depth);
+    } else if (trigger_.shouldReplan(frame.tip, depth, planInForce())) {
         trigger_.replanned(depth, true);
         emit tipCorrectionApplied(sessionTime(), frame.tip);
         requestAdaptiveReplan(frame.tip, tr("a tracked tip off the plan"), depth);
     }
+}
+
+// Tracking: fit how much the needle curves against the identified kappa_max and, when the
+// fit has moved by more than 2%, plan with the measured natural curvature from now on (planner
+// bound and DC mapping (2) alike), as `needlesteer simulate --feedback tracking` does.
+bool ProcedureController::learnCurvature(double heading_rad) {
+    curvature_fit_.addObservation(heading_rad);
+    const std::optional<double> r = curvature_fit_.ratio();
+    if (!r || std::abs(*r - curvature_ratio_) <= 0.02) {
+        return false;
+    }
+    curvature_ratio_ = *r;
+    const double kappa = document_->scenario().needle.kappa_max_per_mm * *r;
+    log(LogLevel::Info, tr("The needle curves %1 of the identified kappa_max: planning with "
+                           "%2 /mm (radius %3 mm) from now on.")
+                            .arg(QString::number(*r * 100.0, 'f', 0) + QStringLiteral(" %"))
+                            .arg(kappa, 0, 'g', 3)
+                            .arg(1.0 / kappa, 0, 'f', 0));
+    if (recording_) {
+        recording_->event(logEvent(sessionTime(), "info",
+                                   "curvature ratio " + std::to_string(*r) + " fitted"));
+    }
+    return true;
 }
 
 // Camera frames stopping (issue 9): whether the tip is tracked or clicked, the operator

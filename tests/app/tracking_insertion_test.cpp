@@ -110,6 +110,11 @@ TEST_F(TrackingInsertionTest, AutomaticTrackingBringsTheNeedleToTheTarget) {
     EXPECT_GT(window->procedure()->trackedFrames(), 100);
     EXPECT_GE(window->procedure()->replans(), 1);
     EXPECT_LT(error, 2.0);  // open loop: about 6 mm
+    // paper-single-arc's tissue curves 12% less than identified (0.0035 vs 0.004 /mm): the
+    // console fits it from the tracked headings and plans with it, as the simulator does.
+    std::printf("fitted curvature ratio %.3f\n", window->procedure()->curvatureRatio());
+    EXPECT_GT(window->procedure()->curvatureRatio(), 0.80);
+    EXPECT_LT(window->procedure()->curvatureRatio(), 0.95);
 
     // The session holds the camera frames and the tracked tips.
     QTRY_COMPARE_WITH_TIMEOUT(saved.count(), 1, 20000);
