@@ -282,6 +282,8 @@ void MainWindow::onFrame() {
                                   parts_.config->control_loop.rate_hz);
     }
     panel_->setCounts(procedure_->replans(), procedure_->tipUpdates());
+    panel_->setCurvature(document_.scenario().needle.kappa_max_per_mm,
+                         procedure_->curvatureRatio());
     panel_->setDiagnostics(view_->medianPaintMs(), probe_->latencyP99Ms());
     updateSlicerPanel();
     if (camera_->isOpen()) {

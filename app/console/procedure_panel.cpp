@@ -73,6 +73,7 @@ ProcedurePanel::ProcedurePanel(QWidget* parent) : QWidget(parent) {
     auto* plan = new QGroupBox(tr("Plan"), this);
     auto* g2 = new QGridLayout(plan);
     addRow(g2, QStringLiteral("plan"), tr("Path"));
+    addRow(g2, QStringLiteral("kappa"), tr("κ_max planned with"));
     layout->addWidget(plan);
 
     auto* loop = new QGroupBox(tr("Control loop"), this);
@@ -163,6 +164,14 @@ void ProcedurePanel::setLoopStatistics(const TelemetryLoopStats& stats, double n
         ->setText(tr("%1 / %2 µs").arg(number(stats.wake_latency_p99_us, 0),
                                        number(stats.wake_latency_max_us, 0)));
     findChild<QLabel*>(QStringLiteral("work"))->setText(tr("%1 µs").arg(number(stats.cycle_work_p99_us, 1)));
+}
+
+void ProcedurePanel::setCurvature(double identified_per_mm, double ratio) {
+    const QString kappa = QString::number(identified_per_mm * ratio, 'g', 3);
+    findChild<QLabel*>(QStringLiteral("kappa"))
+        ->setText(ratio == 1.0 ? tr("%1 /mm (identified)").arg(kappa)
+                               : tr("%1 /mm (%2 % of identified, fitted)")
+                                     .arg(kappa, number(ratio * 100.0, 0)));
 }
 
 void ProcedurePanel::setPlanSummary(const QString& summary) {

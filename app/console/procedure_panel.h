@@ -26,6 +26,8 @@ public:
     void setTelemetry(const TelemetrySample& sample, double max_depth_mm);
     void setDistanceToTarget(std::optional<double> distance_mm);
     void setCounts(int replans, int tip_updates);
+    // The natural curvature the plans use: identified, or scaled by tracking's fitted ratio.
+    void setCurvature(double identified_per_mm, double ratio);
     void setLoopStatistics(const TelemetryLoopStats& stats, double nominal_rate_hz);
     void setPlanSummary(const QString& summary);
     void setDiagnostics(double render_ms, double gui_latency_p99_ms);

@@ -115,6 +115,8 @@ TEST_F(TrackingInsertionTest, AutomaticTrackingBringsTheNeedleToTheTarget) {
     std::printf("fitted curvature ratio %.3f\n", window->procedure()->curvatureRatio());
     EXPECT_GT(window->procedure()->curvatureRatio(), 0.80);
     EXPECT_LT(window->procedure()->curvatureRatio(), 0.95);
+    const QString kappa = window->procedurePanel()->valueText(QStringLiteral("kappa"));
+    EXPECT_NE(kappa.indexOf(QStringLiteral("of identified, fitted")), -1) << kappa.toStdString();
 
     // The session holds the camera frames and the tracked tips.
     QTRY_COMPARE_WITH_TIMEOUT(saved.count(), 1, 20000);
