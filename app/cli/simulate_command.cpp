@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/arguments.h"
+#include "app/cli/parallel_runs.h"
 #include "app/sim/closed_loop_simulation.h"
 #include "app/sim/result_plot.h"
 #include "app/sim/simulation_recording.h"
@@ -189,9 +190,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
             sim::SimulationOptions o = options;
             o.seed = options.seed + static_cast<std::uint64_t>(i);
             if (random_injection) {
-                // Somewhere along the way to the target: its distance from the entry.
-                o.injections = {sim::randomInjectedFault(
-                    o.seed, (scenario.target.position - scenario.entry.position).norm())};
+                o.injections = {sim::randomInjectedFault(o.seed, scenario)};
             }
             if (!record_dir.empty()) {
                 o.record_file = sim::simulationSessionFile(record_dir, scenario.name,
@@ -211,14 +210,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         }
     };
     const long threads = options.realtime ? 1 : std::min(jobs, runs);
-    std::vector<std::thread> pool;
-    for (long j = 1; j < threads; ++j) {
-        pool.emplace_back(worker);
-    }
-    worker();
-    for (auto& t : pool) {
-        t.join();
-    }
+    runOnThreads(threads, worker);
     if (progress) {
         err << "\n";
     }

@@ -28,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/cli/arguments.h"
+#include "app/cli/parallel_runs.h"
 #include "app/sim/closed_loop_simulation.h"
 #include "app/sim/simulation_recording.h"
 #include "core/scenario/scenario_error.h"
@@ -200,8 +201,7 @@ int runSoak(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             sim::SimulationOptions o;
             o.feedback = modes[(i / n) % 3];
             o.seed = static_cast<std::uint64_t>(seed + i);
-            o.injections = {sim::randomInjectedFault(
-                o.seed, (scenario.target.position - scenario.entry.position).norm())};
+            o.injections = {sim::randomInjectedFault(o.seed, scenario)};
             const auto file =
                 sim::simulationSessionFile(dir, scenario.name, sim::toString(o.feedback), o.seed);
             o.record_file = file.string();
@@ -247,14 +247,7 @@ int runSoak(const std::vector<std::string>& args, std::ostream& out, std::ostrea
             runs.push_back(std::move(run));
         }
     };
-    std::vector<std::thread> pool;
-    for (long j = 1; j < jobs; ++j) {
-        pool.emplace_back(worker);
-    }
-    worker();
-    for (auto& t : pool) {
-        t.join();
-    }
+    runOnThreads(jobs, worker);
     if (progress && !json) {
         err << "\n";
     }

@@ -71,7 +71,7 @@ Scenario ProcedureController::planningScenario() const {
     Scenario s = document_->scenario();
     s.simulation.reset();  // the planner never sees the simulated truth
     // The natural curvature tracking has measured, for the planner and the DC mapping (2).
-    s.needle.kappa_max_per_mm *= curvature_ratio_;
+    s.needle.kappa_max_per_mm *= curvature_fit_.ratioInForce();
     return s;
 }
 
@@ -226,7 +226,6 @@ void ProcedureController::start() {
     measured_tip_.reset();
     click_fusion_.emplace(document_->scenario().entry.position);
     curvature_fit_ = CurvatureRatioEstimator();
-    curvature_ratio_ = 1.0;
     commanded_depth_mm_ = 0.0;
     replans_ = 0;
     tip_updates_ = 0;
@@ -292,7 +291,6 @@ void ProcedureController::reset() {
     measured_tip_.reset();
     click_fusion_.reset();
     curvature_fit_ = CurvatureRatioEstimator();
-    curvature_ratio_ = 1.0;
     replans_ = 0;
     tip_updates_ = 0;
     fault_latched_ = false;

@@ -57,7 +57,7 @@ public:
     int tipUpdates() const { return tip_updates_; }
     std::optional<Configuration> measuredTip() const { return measured_tip_; }
     // The fitted ratio of achieved to identified curvature in force (1 until tracking fits it).
-    double curvatureRatio() const { return curvature_ratio_; }
+    double curvatureRatio() const { return curvature_fit_.ratioInForce(); }
     // The best estimate of the tip now: the model tip of the control loop, else the entry.
     Configuration estimatedTip() const;
     std::optional<double> distanceToTarget() const;
@@ -174,7 +174,6 @@ private:
     // With automatic tracking: how much the needle curves against the identified kappa_max
     // (core/needle/curvature_ratio_estimator.h); the plans use the fitted ratio once found.
     CurvatureRatioEstimator curvature_fit_;
-    double curvature_ratio_ = 1.0;
     double commanded_depth_mm_ = 0.0;  // where the commanded turn was last accumulated
     int replans_ = 0;
     int tip_updates_ = 0;

@@ -32,7 +32,7 @@ TrackingPrior ProcedureController::trackingPrior() const {
         prior.depth_mm = latest->insertion_depth_mm;
         // (2): the mean curvature the duty cycle in force aims at, signed by the bevel side.
         prior.curvature_per_mm = document_->scenario().needle.kappa_max_per_mm *
-                                 curvature_ratio_ * (1.0 - latest->dc_reference) *
+                                 curvature_fit_.ratioInForce() * (1.0 - latest->dc_reference) *
                                  latest->direction;
     }
     return prior;
@@ -118,12 +118,10 @@ void ProcedureController::onCameraFrame(const ProcessedFrame& frame) {
 // fit has moved by more than 2%, plan with the measured natural curvature from now on (planner
 // bound and DC mapping (2) alike), as `needlesteer simulate --feedback tracking` does.
 bool ProcedureController::learnCurvature(double heading_rad) {
-    curvature_fit_.addObservation(heading_rad);
-    const std::optional<double> r = curvature_fit_.ratio();
-    if (!r || std::abs(*r - curvature_ratio_) <= 0.02) {
+    const std::optional<double> r = curvature_fit_.observe(heading_rad);
+    if (!r) {
         return false;
     }
-    curvature_ratio_ = *r;
     const double kappa = document_->scenario().needle.kappa_max_per_mm * *r;
     log(LogLevel::Info, tr("The needle curves %1 of the identified kappa_max: planning with "
                            "%2 /mm (radius %3 mm) from now on.")

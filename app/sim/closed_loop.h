@@ -84,7 +84,6 @@ class ClosedLoop {
     CurvatureRatioEstimator curvature_fit_;
     ClickHeadingFusion click_fusion_;
     double kappa_identified_ = 0.0;
-    double curvature_ratio_ = 1.0;
     double last_depth_ = 0.0;
     std::unique_ptr<SimulatedVision> vision_;
     std::unique_ptr<SimulationRecording> recording_;

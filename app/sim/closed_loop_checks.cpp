@@ -21,9 +21,8 @@ namespace needlesteer::sim {
 void ClosedLoop::hold(double dt) {
     channels_->commands.tryPush(SteeringCommand::Stop);
     const double end_t = t_;
-    const double depth_at_end = rig_.truth().depth_mm;
     JointVector settled = rig_.viper().truePositions();
-    double settled_depth = depth_at_end;
+    double settled_depth = rig_.truth().depth_mm;
     bool zero = false;
     const long cycles = std::max(1L, std::lround(options_.hold_s / dt));
     for (long i = 1; i <= cycles; ++i) {

@@ -374,12 +374,10 @@ void ClosedLoop::feedback(double depth, const TelemetrySample& sample) {
 // the fit has moved by more than 2%, plan with the measured natural curvature from now
 // on (planner bound and DC mapping (2) alike). True when kappa_max changed.
 bool ClosedLoop::learnCurvature(double heading_rad) {
-    curvature_fit_.addObservation(heading_rad);
-    const std::optional<double> r = curvature_fit_.ratio();
-    if (!r || std::abs(*r - curvature_ratio_) <= 0.02) {
+    const std::optional<double> r = curvature_fit_.observe(heading_rad);
+    if (!r) {
         return false;
     }
-    curvature_ratio_ = *r;
     result_.curvature_ratio = *r;
     problem_.kappa_max_per_mm = kappa_identified_ * *r;
     selector_ = ReferenceSelector(problem_.kappa_max_per_mm);

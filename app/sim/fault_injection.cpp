@@ -241,6 +241,11 @@ InjectedFault randomInjectedFault(std::uint64_t seed, double depth_horizon_mm) {
     return f;
 }
 
+InjectedFault randomInjectedFault(std::uint64_t seed, const Scenario& scenario) {
+    // Somewhere along the way to the target: its distance from the entry.
+    return randomInjectedFault(seed, (scenario.target.position - scenario.entry.position).norm());
+}
+
 InjectionSchedule::InjectionSchedule(std::vector<InjectedFault> faults, std::uint64_t seed)
     : faults_(std::move(faults)),
       started_(faults_.size(), false),
@@ -276,13 +281,19 @@ void InjectionSchedule::update(double t_s, double depth_mm, SimulatedViper& vipe
     }
 }
 
+// Fault i is in force at t: started (by time, or by depth once reached) and not yet over
+// (a stuck joint and an operator stop last for the rest of the run).
+bool InjectionSchedule::inForce(std::size_t i, double t_s) const {
+    const InjectedFault& f = faults_[i];
+    if ((f.at_depth_mm >= 0.0 && !started_[i]) || t_s < f.from_s) {
+        return false;
+    }
+    return f.kind == Kind::StuckJoint || f.kind == Kind::OperatorStop || t_s < f.from_s + f.for_s;
+}
+
 bool InjectionSchedule::active(Kind kind, double t_s) const {
     for (std::size_t i = 0; i < faults_.size(); ++i) {
-        const InjectedFault& f = faults_[i];
-        if (f.kind != kind || (f.at_depth_mm >= 0.0 && !started_[i]) || t_s < f.from_s) {
-            continue;
-        }
-        if (kind == Kind::OperatorStop || t_s < f.from_s + f.for_s) {
+        if (faults_[i].kind == kind && inForce(i, t_s)) {
             return true;
         }
     }
@@ -294,10 +305,8 @@ bool InjectionSchedule::frameLost(double t_s) {
         return true;
     }
     for (std::size_t i = 0; i < faults_.size(); ++i) {
-        const InjectedFault& f = faults_[i];
-        if (f.kind == Kind::DroppedFrames && (f.at_depth_mm < 0.0 || started_[i]) &&
-            t_s >= f.from_s && t_s < f.from_s + f.for_s &&
-            std::uniform_real_distribution<double>(0.0, 1.0)(draws_) < f.magnitude) {
+        if (faults_[i].kind == Kind::DroppedFrames && inForce(i, t_s) &&
+            std::uniform_real_distribution<double>(0.0, 1.0)(draws_) < faults_[i].magnitude) {
             return true;
         }
     }

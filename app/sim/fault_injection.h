@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/scenario/scenario.h"
+
 namespace needlesteer {
 class SimulatedViper;
 }
@@ -52,6 +54,8 @@ std::string describe(const std::vector<InjectedFault>& faults);
 // `--inject random`: one fault of any kind, with a magnitude that trips its watchdog, starting
 // at a depth drawn in [5 mm, 0.8 x `depth_horizon_mm`]. The same seed gives the same fault.
 InjectedFault randomInjectedFault(std::uint64_t seed, double depth_horizon_mm);
+// The same, with the entry-target distance of `scenario` as the horizon.
+InjectedFault randomInjectedFault(std::uint64_t seed, const Scenario& scenario);
 
 // The injected faults of one run, in simulated time: hands the rig's faults to the simulated
 // Viper when they start, and answers for the camera, the planner and the operator.
@@ -67,6 +71,7 @@ class InjectionSchedule {
     bool operatorStops(double t_s) const;
 
   private:
+    bool inForce(std::size_t i, double t_s) const;
     bool active(InjectedFault::Kind kind, double t_s) const;
 
     std::vector<InjectedFault> faults_;

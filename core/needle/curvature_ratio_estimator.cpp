@@ -39,4 +39,14 @@ std::optional<double> CurvatureRatioEstimator::ratio() const {
     return r;
 }
 
+std::optional<double> CurvatureRatioEstimator::observe(double heading_rad) {
+    addObservation(heading_rad);
+    const std::optional<double> r = ratio();
+    if (!r || std::abs(*r - ratio_in_force_) <= settings_.min_change) {
+        return std::nullopt;
+    }
+    ratio_in_force_ = *r;
+    return r;
+}
+
 }  // namespace needlesteer

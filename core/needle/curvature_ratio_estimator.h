@@ -20,12 +20,14 @@ struct CurvatureRatioSettings {
     int min_samples = 20;
     double min_ratio = 0.5;  // a fit outside [min, max] is the tracker's, not the tissue's
     double max_ratio = 1.5;
+    // The ratio in force is replaced only when the fit has moved by more than this: each
+    // replacement replans, and a fit wandering by a percent is noise, not news.
+    double min_change = 0.02;
 };
 
 class CurvatureRatioEstimator {
   public:
-    explicit CurvatureRatioEstimator(CurvatureRatioSettings settings = {})
-        : settings_(settings) {}
+    explicit CurvatureRatioEstimator(CurvatureRatioSettings settings = {}) : settings_(settings) {}
 
     // Every control cycle: the depth gained and the mean curvature commanded over it, (2).
     void addCommanded(double depth_increment_mm, double curvature_per_mm) {
@@ -39,6 +41,12 @@ class CurvatureRatioEstimator {
     std::optional<double> ratio() const;
     int samples() const { return n_; }
 
+    // addObservation(), then: the new ratio in force when the fit has moved by more than
+    // min_change from it (the plans should change to it), else nullopt.
+    std::optional<double> observe(double heading_rad);
+    // The ratio the plans use: 1 (the identified kappa_max) until observe() replaces it.
+    double ratioInForce() const { return ratio_in_force_; }
+
   private:
     CurvatureRatioSettings settings_;
     double commanded_turn_rad_ = 0.0;
@@ -50,6 +58,7 @@ class CurvatureRatioEstimator {
     double sum_t_ = 0.0;
     double sum_cc_ = 0.0;
     double sum_ct_ = 0.0;
+    double ratio_in_force_ = 1.0;
 };
 
 }  // namespace needlesteer

@@ -28,6 +28,28 @@ TEST(CurvatureRatioEstimator, RecoversTheRatioFromNoisyHeadings) {
     EXPECT_NEAR(*fit.ratio(), 0.875, 0.01);
 }
 
+// The ratio the plans use changes only when the fit has moved by more than 2 %: once to the
+// needle's 0.875, then not again while the fit stays within it.
+TEST(CurvatureRatioEstimator, TheRatioInForceChangesOnlyWhenTheFitMoves) {
+    CurvatureRatioEstimator fit;
+    EXPECT_EQ(fit.ratioInForce(), 1.0);
+    const double commanded = 0.003;
+    double heading = degToRad(92.0);
+    int changes = 0;
+    for (int i = 0; i < 600; ++i) {
+        fit.addCommanded(0.1, commanded);
+        heading += 0.875 * commanded * 0.1;
+        if (const auto r = fit.observe(heading)) {
+            ++changes;
+            EXPECT_EQ(*r, fit.ratioInForce());
+        }
+    }
+    EXPECT_GE(changes, 1);
+    EXPECT_LE(changes, 3);
+    EXPECT_NEAR(fit.ratioInForce(), 0.875, 0.021);
+    EXPECT_EQ(fit.samples(), 600);
+}
+
 TEST(CurvatureRatioEstimator, SaysNothingUntilTheCommandedTurnSpansEnough) {
     CurvatureRatioEstimator fit;
     for (int i = 0; i < 100; ++i) {  // 10 mm at 0.001/mm: 0.01 rad, below the 0.03 needed
