@@ -71,11 +71,14 @@ TEST(RecorderCrash, AKilledRecorderLeavesAReadableInterruptedSession) {
     }
     close(pipe_fds[1]);
 
-    // Wait for the child to have committed at least 1.5 s of telemetry in several batches,
-    // then kill it in the middle of the next one.
+    // Wait for the child to have committed at least 1.5 s of telemetry and 40 frames in
+    // several batches, then kill it in the middle of the next one. Frames are JPEG-encoded
+    // first, so they can trail the telemetry (under ThreadSanitizer 35 frames had been
+    // committed with the 1500th sample).
     Committed committed;
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-    while (committed.telemetry < 1500 && std::chrono::steady_clock::now() < deadline) {
+    while ((committed.telemetry < 1500 || committed.frames < 40) &&
+           std::chrono::steady_clock::now() < deadline) {
         pollfd pfd{pipe_fds[0], POLLIN, 0};
         if (poll(&pfd, 1, 1000) > 0) {
             Committed next;
