@@ -65,11 +65,23 @@ mean_field() {  # mean of NAME over the per-run lines
         echo
         echo "| feedback | median final error (mm) | p95 (mm) | reached | collisions | mean updates | mean replans | mean simulated insertion (s) | mean wall time (s) | x real time |"
         echo "|---|---|---|---|---|---|---|---|---|---|"
-        for mode in none operator tracking; do
-            log=$tmp/$scenario-$mode.jsonl
-            "$exe" simulate "$file" --feedback "$mode" --runs "$runs" --json \
-                --plot "$figures/$scenario-$mode.png" >"$log"
-            printf '| %s | %.2f | %.2f | %s%% | %s%% | %s | %s | %s | %s | %s |\n' "$mode" \
+        # On the seed's scenario, also with the seed's plans: a single last arc (--approach arc).
+        variants="none operator tracking"
+        [ "$scenario" = paper-single-arc ] && variants="$variants none:arc operator:arc tracking:arc"
+        for variant in $variants; do
+            mode=${variant%%:*}
+            approach=straight
+            label=$mode
+            case $variant in *:arc)
+                approach=arc
+                label="$mode, seed's single arc" ;;
+            esac
+            log=$tmp/$scenario-$variant.jsonl
+            plot=$figures/$scenario-$mode.png
+            [ "$approach" = arc ] && plot=$tmp/$scenario-$variant.png
+            "$exe" simulate "$file" --feedback "$mode" --approach "$approach" --runs "$runs" \
+                --json --plot "$plot" >"$log"
+            printf '| %s | %.2f | %.2f | %s%% | %s%% | %s | %s | %s | %s | %s |\n' "$label" \
                 "$(field median_final_error_mm "$log")" "$(field p95_final_error_mm "$log")" \
                 "$(percent "$(field reach_rate "$log")")" \
                 "$(percent "$(field collision_rate "$log")")" \
@@ -91,10 +103,15 @@ mean_field() {  # mean of NAME over the per-run lines
     echo "  a dragged orientation is degrees off. The console and the simulator fuse the dragged"
     echo "  heading with the chord from the last known point (core/needle/click_heading_fusion.h) and,"
     echo "  when the target is out of reach from the corrected tip, steer to the closest approach"
-    echo "  instead of keeping a stale plan. With few clicks they cannot learn that the tissue curves"
-    echo "  less than identified: on paper-single-arc the clicks come at about 46 and 104 mm, and one"
-    echo "  click cannot tell a 2-degree entry error from a 12% weaker curvature. With the true"
-    echo "  kappa_max the same operator gets 2.13 mm (median of 50), so that is what is missing."
+    echo "  instead of keeping a stale plan."
+    echo "- Plans turn early and approach straight (core/planning/straight_approach.h; docs/planner.md):"
+    echo "  the last arc into the target becomes a turn at kappa_max then a straight segment. With"
+    echo "  the seed's single arc (the rows \"seed's single arc\", \`--approach arc\`) the needle spends"
+    echo "  its steering evenly, so a needle that curves 12% less than identified, entered 2 degrees"
+    echo "  off, is seen 1.5 mm behind at about 46 mm with the target already out of its reach: even"
+    echo "  perfect clicks then end about 3 mm off. Turned early, the turn is over while a correction"
+    echo "  still has the whole straight stretch to act with +-kappa_max, and that stretch does not"
+    echo "  depend on kappa_max at all."
     echo "- \`tracking\` sees the tip in every frame, replans when it leaves the plan"
     echo "  (core/planning/replan_trigger.h) and fits the achieved-to-identified curvature ratio"
     echo "  online (core/needle/curvature_ratio_estimator.h), so its plans use the tissue's real"

@@ -38,6 +38,9 @@ Arguments planArguments() {
                 "seconds per run (default: the scenario's planner.time_limit_s)")
         .option("json", false, "one JSON object per run (and a summary line with --runs)")
         .option("svg", true, "draw the first run (workspace, obstacles, tree, path) to OUT.svg")
+        .option("approach", true,
+                "straight (turn early, then straight; default) or arc (the seed's single last "
+                "arc); overrides the scenario's planner.approach")
         .option("help", false, "show this help");
     return a;
 }
@@ -197,6 +200,10 @@ int runPlan(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                 throw UsageError("option --time-limit: expected a number of seconds > 0");
             }
             problem.settings.time_limit_s = t;
+        }
+        if (const auto approach = a.value("approach");
+            approach && !parsePlanApproach(*approach, &problem.settings.approach)) {
+            throw UsageError("option --approach: expected straight or arc, got " + *approach);
         }
         if (const auto path = a.value("svg")) {
             svg.open(*path);

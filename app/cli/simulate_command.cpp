@@ -55,6 +55,9 @@ Arguments simulateArguments() {
         .option("stall-policy", true,
                 "a camera silent for 1 s: pause (default; ends the run) or continue on the "
                 "model")
+        .option("approach", true,
+                "how plans meet the target: straight (turn early, then straight; default) or "
+                "arc (the seed's single arc); overrides the scenario's planner.approach")
         .option("help", false, "show this help");
     return a;
 }
@@ -137,6 +140,11 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
             }
         }
         scenario = loadScenarioFile(a.positional().front());
+        if (const auto approach = a.value("approach");
+            approach && !parsePlanApproach(*approach, &scenario.planner.approach)) {
+            throw UsageError("simulate: --approach expects straight or arc, got '" + *approach +
+                             "'");
+        }
         const long seed = a.integer(
             "seed", scenario.simulation ? static_cast<long>(scenario.simulation->seed) : 1);
         if (seed < 0) {

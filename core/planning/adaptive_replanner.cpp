@@ -8,6 +8,7 @@
 
 #include "core/common/angles.h"
 #include "core/planning/path_adjuster.h"
+#include "core/planning/straight_approach.h"
 #include "core/planning/validity_checker.h"
 
 namespace needlesteer {
@@ -160,7 +161,7 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
         r.plan.id = next_id_++;
         r.plan.start = problem.start;
         r.plan.start_depth_mm = problem.start_depth_mm;
-        r.plan.arcs = std::move(*adjusted);
+        r.plan.arcs = shapeApproach(*adjusted, problem, validator);
         const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
         r.min_clearance_mm = pathClearance(plain, r.plan.arcs);
         current_ = r.plan;

@@ -8,6 +8,7 @@
 #include "core/common/angles.h"
 #include "core/geometry/polygon.h"
 #include "core/planning/path_simplifier.h"
+#include "core/planning/straight_approach.h"
 #include "core/planning/random_source.h"
 #include "core/planning/validity_checker.h"
 
@@ -241,6 +242,7 @@ PlanResult ArcRrtPlanner::solve(const PlanningProblem& problem,
     if (options_.simplify) {
         path = simplifyPath(path, limits, validator);
     }
+    path = shapeApproach(path, problem, validator);  // straight_approach.h
     result.success = true;
     result.plan.arcs = std::move(path);
     result.min_clearance_mm = pathClearance(checker, result.plan.arcs);

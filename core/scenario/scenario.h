@@ -33,11 +33,29 @@ struct DutyCycleParameters {
     int turns_per_cycle = 1;
 };
 
+// How a plan's last arc meets the target (core/planning/straight_approach.h): `straight`, a
+// turn at kappa_max then a straight segment (the default); `arc`, the seed's single arc of
+// constant curvature.
+enum class PlanApproach { straight, arc };
+
+// "straight" / "arc", as in the scenario file and on the command line.
+inline const char* toString(PlanApproach approach) {
+    return approach == PlanApproach::arc ? "arc" : "straight";
+}
+inline bool parsePlanApproach(const std::string& text, PlanApproach* approach) {
+    if (text != "straight" && text != "arc") {
+        return false;
+    }
+    *approach = text == "arc" ? PlanApproach::arc : PlanApproach::straight;
+    return true;
+}
+
 struct PlannerSettings {
     std::uint64_t seed = 1;
     double time_limit_s = 1.0;
     int max_iterations = 20000;
     double goal_bias = 0.1;
+    PlanApproach approach = PlanApproach::straight;
 };
 
 struct ScenarioEvent {
@@ -88,7 +106,8 @@ inline bool operator==(const DutyCycleParameters& a, const DutyCycleParameters& 
 }
 inline bool operator==(const PlannerSettings& a, const PlannerSettings& b) {
     return a.seed == b.seed && a.time_limit_s == b.time_limit_s &&
-           a.max_iterations == b.max_iterations && a.goal_bias == b.goal_bias;
+           a.max_iterations == b.max_iterations && a.goal_bias == b.goal_bias &&
+           a.approach == b.approach;
 }
 inline bool operator==(const ScenarioEvent& a, const ScenarioEvent& b) {
     return a.at_depth_mm == b.at_depth_mm && a.action == b.action;

@@ -144,7 +144,8 @@ DutyCycleParameters readDutyCycle(const Reader& r, const Json& j, const std::str
 }
 
 PlannerSettings readPlanner(const Reader& r, const Json& j, const std::string& path) {
-    r.expectObject(j, path, {}, {"seed", "time_limit_s", "max_iterations", "goal_bias"});
+    r.expectObject(j, path, {},
+                   {"seed", "time_limit_s", "max_iterations", "goal_bias", "approach"});
     PlannerSettings p;
     if (j.contains("seed")) {
         p.seed = r.seed(j["seed"], Reader::child(path, "seed"));
@@ -159,6 +160,13 @@ PlannerSettings readPlanner(const Reader& r, const Json& j, const std::string& p
     }
     if (j.contains("goal_bias")) {
         p.goal_bias = r.between(j["goal_bias"], Reader::child(path, "goal_bias"), 0.0, 1.0);
+    }
+    if (j.contains("approach")) {
+        const std::string where = Reader::child(path, "approach");
+        const std::string approach = r.string(j["approach"], where);
+        if (!parsePlanApproach(approach, &p.approach)) {
+            r.fail(where, "expected \"straight\" or \"arc\", got \"" + approach + "\"");
+        }
     }
     return p;
 }

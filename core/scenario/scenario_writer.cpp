@@ -181,6 +181,9 @@ std::string writeScenario(const Scenario& s) {
                       {"time_limit_s", s.planner.time_limit_s},
                       {"max_iterations", s.planner.max_iterations},
                       {"goal_bias", s.planner.goal_bias}};
+    if (s.planner.approach == PlanApproach::arc) {  // the default, straight, is left out
+        doc["planner"]["approach"] = "arc";
+    }
     if (s.simulation) {
         doc["simulation"] = simulation(*s.simulation);
     }

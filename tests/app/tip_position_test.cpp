@@ -51,9 +51,11 @@ class TipPositionTest : public ::testing::Test {
 
 TEST_F(TipPositionTest, ATipOutsideTheWorkspaceStopsTheMotion) {
     const Eigen::Vector2d t = tip();
-    // The operator redraws the workspace below the needle: the tip is now 3 mm outside it.
+    // The operator redraws the workspace below the needle: the tip is now 40 mm outside it
+    // (at 25 times real speed the needle advances a few millimetres in a pure-insertion stretch
+    // before the next tick looks; it must still be outside then).
     ASSERT_TRUE(window->document()->setWorkspace(
-        Workspace::rect(t.x() - 40.0, t.y() + 3.0, t.x() + 40.0, t.y() + 150.0)));
+        Workspace::rect(t.x() - 40.0, t.y() + 40.0, t.x() + 40.0, t.y() + 190.0)));
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Faulted, 2000);
     EXPECT_NE(banner().indexOf(QStringLiteral("left the workspace")), -1) << banner().toStdString();
     const double depth = window->procedure()->digest().latest()->insertion_depth_mm;
@@ -63,7 +65,8 @@ TEST_F(TipPositionTest, ATipOutsideTheWorkspaceStopsTheMotion) {
 }
 
 TEST_F(TipPositionTest, ATipInsideAnObstacleStopsTheMotion) {
-    ASSERT_TRUE(window->document()->addObstacle({"bubble", Circle{tip(), 2.0}}));
+    // Large enough that the needle, at 25 times real speed, is still inside at the next tick.
+    ASSERT_TRUE(window->document()->addObstacle({"bubble", Circle{tip(), 20.0}}));
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Faulted, 2000);
     EXPECT_NE(banner().indexOf(QStringLiteral("entered the obstacle 'bubble'")), -1)
         << banner().toStdString();
@@ -75,8 +78,10 @@ TEST_F(TipPositionTest, ATipInsideASafetyMarginWarnsOnceAndGoesOn) {
     // An obstacle beside the needle, its rim half the margin from the tip.
     // The replanning this edit starts may show its own banner after ours: watch the notices.
     QSignalSpy notices(window->procedure(), &ProcedureController::notice);
-    const Eigen::Vector2d centre = tip() + Eigen::Vector2d(3.0 + 0.5 * margin, 0.0);
-    ASSERT_TRUE(window->document()->addObstacle({"vessel-2", Circle{centre, 3.0}}));
+    // Large, on the side the needle turns away from, so that at 25 times real speed the tip is
+    // still inside the margin at the next tick (the rim moves away slowly as it goes down).
+    const Eigen::Vector2d centre = tip() - Eigen::Vector2d(30.0 + 0.5 * margin, 0.0);
+    ASSERT_TRUE(window->document()->addObstacle({"vessel-2", Circle{centre, 30.0}}));
     const auto warnings = [&notices] {
         int n = 0;
         for (const QList<QVariant>& args : notices) {

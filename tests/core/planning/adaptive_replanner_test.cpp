@@ -106,8 +106,7 @@ TEST(AdaptiveReplanner, AnObstacleAddedOnThePathForcesANewValidPath) {
     const PlanningProblem p = exampleProblem("moving-target");
     const ReplanResult first = replanner.plan(p, kBudget);
     ASSERT_TRUE(first.reaches_target);
-    ASSERT_EQ(first.plan.arcs.size(), 1U);
-    // A lesion appears right on the remaining arc, 40 mm further down.
+    // A lesion appears right on the remaining path, 40 mm further down.
     const double depth = 30.0;
     PlanningProblem now = fromTip(p, first.plan.at(depth), depth);
     now.obstacles.push_back({"lesion", Circle{first.plan.at(depth + 40.0).position, 2.0}});

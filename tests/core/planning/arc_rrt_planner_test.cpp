@@ -33,7 +33,8 @@ TEST_P(ExamplePlans, SucceedAndPassTheIndependentValidator) {
         // Exact clearance: at least the margin, and no more than what sampling sees.
         EXPECT_GE(r.min_clearance_mm, problem.safety_margin_mm);
         EXPECT_LE(r.min_clearance_mm, v.min_clearance_mm + 1e-9);
-        EXPECT_LE(static_cast<int>(r.plan.arcs.size()), r.arcs_before_simplification);
+        // Simplified, then the last arc split into turn and straight approach at most.
+        EXPECT_LE(static_cast<int>(r.plan.arcs.size()), r.arcs_before_simplification + 1);
         EXPECT_LE(r.plan.lengthMm(), problem.max_depth_mm);
     }
 }
@@ -43,7 +44,9 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExamplePlans,
                                            "moving-target"));
 
 TEST(ArcRrtPlanner, PaperSingleArcIsTheDirectArcComputedByHand) {
-    const PlanResult r = ArcRrtPlanner().solve(exampleProblem("paper-single-arc"));
+    PlanningProblem p = exampleProblem("paper-single-arc");
+    p.settings.approach = PlanApproach::arc;  // the seed's single arc
+    const PlanResult r = ArcRrtPlanner().solve(p);
     ASSERT_TRUE(r.success);
     ASSERT_EQ(r.plan.arcs.size(), 1U);
     EXPECT_EQ(r.iterations, 0);  // the direct arc from the entry is tried first
@@ -53,6 +56,31 @@ TEST(ArcRrtPlanner, PaperSingleArcIsTheDirectArcComputedByHand) {
     // No obstacle: the clearance is the border's, smallest at the entry, 5 mm below the top
     // border (the target is 25 mm above the bottom, the arc 40 mm or more from the sides).
     EXPECT_NEAR(r.min_clearance_mm, 5.0, 1e-9);
+}
+
+// The default approach: the same direct connection, as a turn at kappa_max = 1/250 then a
+// straight segment tangent to the turning circle. In the entry's frame the target is 120 mm
+// ahead and 20 mm to the right, the circle's centre 250 mm to the right: the target is
+// (120, 230) from it, so the straight segment is sqrt(120^2 + 230^2 - 250^2) = sqrt(4800) long.
+TEST(ArcRrtPlanner, PaperSingleArcTurnsEarlyAndApproachesStraight) {
+    const PlanningProblem p = exampleProblem("paper-single-arc");
+    const PlanResult r = ArcRrtPlanner().solve(p);
+    ASSERT_TRUE(r.success);
+    ASSERT_EQ(r.plan.arcs.size(), 2U);
+    EXPECT_EQ(r.iterations, 0);
+    EXPECT_NEAR(r.plan.arcs[0].kappa, -0.004, 1e-15);
+    EXPECT_EQ(r.plan.arcs[1].kappa, 0.0);
+    EXPECT_NEAR(r.plan.arcs[1].length, std::sqrt(4800.0), 1e-9);
+    // Tangent: the straight segment starts with the turn's end heading, and ends on the target.
+    EXPECT_NEAR(r.plan.arcs[1].start.angle_rad, r.plan.arcs[0].end().angle_rad, 1e-12);
+    EXPECT_LT((r.plan.end().position - p.target.position).norm(), 1e-9);
+    // The turn of theta = L1 / 250 solves 250 (1 - cos theta) + sqrt(4800) sin theta = 20.
+    const double theta = r.plan.arcs[0].length / 250.0;
+    EXPECT_NEAR(250.0 * (1.0 - std::cos(theta)) + std::sqrt(4800.0) * std::sin(theta), 20.0,
+                1e-9);
+    EXPECT_NEAR(r.plan.arcs[0].length, 52.636, 0.001);
+    // No longer than the single arc (122.2 mm): turning early is also the shorter way here.
+    EXPECT_LT(r.plan.lengthMm(), 740.0 * std::atan(1.0 / 6.0));
 }
 
 TEST(ArcRrtPlanner, SameSeedSamePathDifferentSeedDifferentTree) {

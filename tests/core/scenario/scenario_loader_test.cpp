@@ -131,6 +131,7 @@ TEST(ScenarioLoader, AppliesTheFormatsDefaults) {
     EXPECT_EQ(s.planner.seed, 1U);
     EXPECT_EQ(s.planner.time_limit_s, 1.0);
     EXPECT_EQ(s.planner.goal_bias, 0.1);
+    EXPECT_EQ(s.planner.approach, PlanApproach::straight);
     ASSERT_TRUE(s.simulation.has_value());
     EXPECT_EQ(s.simulation->kappa_max_true_per_mm, 0.004);  // = needle.kappa_max_per_mm
     EXPECT_EQ(s.simulation->tracking_noise_mm, 0.2);
@@ -275,6 +276,11 @@ TEST(ScenarioLoaderErrors, OutOfRangeSettings) {
             d["planner"] = {{"goal_bias", 1.5}};
         },
         "planner.goal_bias", "between 0 and 1");
+    expectError(
+        [](json& d) {
+            d["planner"] = {{"approach", "curved"}};
+        },
+        "planner.approach", "expected \"straight\" or \"arc\", got \"curved\"");
     expectError(
         [](json& d) {
             d["planner"] = {{"max_iterations", 2.5}};

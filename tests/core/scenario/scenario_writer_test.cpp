@@ -40,6 +40,7 @@ TEST(ScenarioWriter, RoundTripsWhatAnOperatorDrew) {
     s.needle = {0.0125, 180};
     s.planner.seed = 18446744073709551615ULL;
     s.planner.goal_bias = 0.2;
+    s.planner.approach = PlanApproach::arc;
     SimulationTruth t;
     t.kappa_max_true_per_mm = 0.011;
     t.initial_angle_error_deg = -2.5;
