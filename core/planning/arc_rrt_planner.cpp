@@ -8,8 +8,8 @@
 #include "core/common/angles.h"
 #include "core/geometry/polygon.h"
 #include "core/planning/path_simplifier.h"
-#include "core/planning/straight_approach.h"
 #include "core/planning/random_source.h"
+#include "core/planning/straight_approach.h"
 #include "core/planning/validity_checker.h"
 
 namespace needlesteer {

@@ -102,8 +102,7 @@ std::vector<Arc> shapeApproach(const std::vector<Arc>& arcs, const PlanningProbl
     if (problem.settings.approach == PlanApproach::arc) {
         return arcs;
     }
-    return withStraightApproach(arcs, problem.kappa_max_per_mm, problem.depthBudgetMm(),
-                                validator);
+    return withStraightApproach(arcs, problem.kappa_max_per_mm, problem.depthBudgetMm(), validator);
 }
 
 }  // namespace needlesteer

@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include <unistd.h>
 #include <filesystem>
@@ -58,6 +60,28 @@ TEST(ClosedLoopSimulation, FeedbackOrdersTheErrorsAsInTheSeed) {
     EXPECT_GT(tracked.frames, 100);
     // The fitted curvature ratio finds the 12% weaker tissue (0.0035 / 0.004 = 0.875).
     EXPECT_NEAR(tracked.curvature_ratio, 0.875, 0.05);
+}
+
+// Why plans turn early (core/planning/straight_approach.h): with the seed's single arc the
+// operator's first correction (about 46 mm deep) finds the target already out of reach and
+// the runs end about 3 mm off, as the seed's 2.8 mm; turned early, a correction still has the
+// straight stretch to act. Medians of nine seeds (docs/results.md: 3.09 and 1.11 mm over 50).
+TEST(ClosedLoopSimulation, TurningEarlyKeepsTheOperatorsCorrectionsWithinReach) {
+    Scenario s = example("paper-single-arc");
+    const auto median = [&s](PlanApproach approach) {
+        s.planner.approach = approach;
+        std::vector<double> errors;
+        for (std::uint64_t seed = 1; seed <= 9; ++seed) {
+            errors.push_back(run(s, FeedbackMode::Operator, seed).final_error_mm);
+        }
+        std::nth_element(errors.begin(), errors.begin() + 4, errors.end());
+        return errors[4];
+    };
+    const double single_arc = median(PlanApproach::arc);
+    const double straight = median(PlanApproach::straight);
+    EXPECT_GT(single_arc, 2.8);
+    EXPECT_LT(straight, 2.0);
+    EXPECT_LT(straight, single_arc - 1.0);
 }
 
 TEST(ClosedLoopSimulation, EveryModeCompletesOnEveryExample) {

@@ -76,8 +76,7 @@ TEST(ArcRrtPlanner, PaperSingleArcTurnsEarlyAndApproachesStraight) {
     EXPECT_LT((r.plan.end().position - p.target.position).norm(), 1e-9);
     // The turn of theta = L1 / 250 solves 250 (1 - cos theta) + sqrt(4800) sin theta = 20.
     const double theta = r.plan.arcs[0].length / 250.0;
-    EXPECT_NEAR(250.0 * (1.0 - std::cos(theta)) + std::sqrt(4800.0) * std::sin(theta), 20.0,
-                1e-9);
+    EXPECT_NEAR(250.0 * (1.0 - std::cos(theta)) + std::sqrt(4800.0) * std::sin(theta), 20.0, 1e-9);
     EXPECT_NEAR(r.plan.arcs[0].length, 52.636, 0.001);
     // No longer than the single arc (122.2 mm): turning early is also the shorter way here.
     EXPECT_LT(r.plan.lengthMm(), 740.0 * std::atan(1.0 / 6.0));
