@@ -120,6 +120,10 @@ mean_field() {  # mean of NAME over the per-run lines
     echo "  automatic tracking, fits the curvature ratio and plans with it."
     echo "- Collisions are those of the simulated true tip with the obstacles as they are at that"
     echo "  moment; the planner's safety margin is not counted as a collision."
+    echo "- 0% collisions with tracking holds for the seeds shown, not for every seed: narrow-gap"
+    echo "  seed 1 (\`--seed 1\`) clips the left bone's corner by 0.54 mm. Every replan from 10 to 53 mm"
+    echo "  fails (the gap leaves 8 mm between margins, the plan in force runs at the margin), and the"
+    echo "  needle, curving 6% less than planned, follows that plan into the corner."
     echo "- Simulated insertion times follow (3): nu = delta_s DC / T_rot, so paths near kappa_max"
     echo "  (small DC) insert slowly; a DC below 0.05 runs as pure insertion."
     echo

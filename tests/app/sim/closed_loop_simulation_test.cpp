@@ -96,6 +96,22 @@ TEST(ClosedLoopSimulation, EveryModeCompletesOnEveryExample) {
     }
 }
 
+// Tracking on the examples with obstacles (paper-single-arc above), each at its own
+// simulation seed (the first run of docs/results.md): complete, on the target, never touching
+// an obstacle. Not every seed does: narrow-gap seed 1 clips the left bone's corner by 0.54 mm
+// after 43 mm of failed replans with the plan in force at the margin, and obstacle-detour
+// seeds 1, 4, 6, 19 and 21 end 2-20 mm off (issue 10's notes).
+TEST(ClosedLoopSimulation, TrackingReachesTheExamplesWithoutCollision) {
+    for (const char* name : {"obstacle-detour", "narrow-gap", "moving-target"}) {
+        const Scenario s = example(name);
+        const SimulationResult r = run(s, FeedbackMode::Tracking, s.simulation->seed);
+        EXPECT_EQ(r.end_reason, "plan_complete") << name;
+        EXPECT_FALSE(r.collided) << name;
+        EXPECT_GT(r.min_clearance_mm, 0.0) << name;
+        EXPECT_TRUE(r.reached) << name << ": " << r.final_error_mm << " mm";
+    }
+}
+
 // moving-target: at 50 mm the target moves 6 mm and a lesion appears; the loop replans
 // from its belief of the tip, follows the moved target and never enters the new obstacle.
 TEST(ClosedLoopSimulation, AMovedTargetIsFollowedAndANewObstacleAvoided) {
