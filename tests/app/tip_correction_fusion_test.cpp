@@ -13,6 +13,7 @@
 
 #include "app/console/main_window.h"
 #include "core/common/angles.h"
+#include "tests/support/console_helpers.h"
 #include "widgets/common/core_metatypes.h"
 
 namespace needlesteer::console {
@@ -29,13 +30,7 @@ TEST(TipCorrectionFusion, ADraggedHeadingTenDegreesOffIsPulledBackByThePathSince
         std::filesystem::temp_directory_path() /
         ("needlesteer-fusion-test-" + std::to_string(QCoreApplication::applicationPid()));
     window->procedure()->setSessionFolder(sessions);
-    window->action("plan")->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
-    window->action("start")->trigger();
-    ASSERT_EQ(window->procedure()->phase(), RunPhase::Inserting);
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->digest().latest() &&
-                                 window->procedure()->digest().latest()->insertion_depth_mm > 30.0,
-                             60000);
+    ASSERT_NO_FATAL_FAILURE(test::insertBeyond(*window, 30.0, 60000));
 
     const TelemetrySample s = *window->procedure()->digest().latest();
     Configuration dragged;

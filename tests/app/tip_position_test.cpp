@@ -8,6 +8,7 @@
 #include <QTest>
 
 #include "app/console/main_window.h"
+#include "tests/support/console_helpers.h"
 
 namespace needlesteer::console {
 namespace {
@@ -24,14 +25,7 @@ class TipPositionTest : public ::testing::Test {
         sessions = std::filesystem::temp_directory_path() /
                    ("needlesteer-tip-test-" + std::to_string(QCoreApplication::applicationPid()));
         window->procedure()->setSessionFolder(sessions);
-        window->action("plan")->trigger();
-        QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
-        window->action("start")->trigger();
-        ASSERT_EQ(window->procedure()->phase(), RunPhase::Inserting);
-        QTRY_VERIFY_WITH_TIMEOUT(
-            window->procedure()->digest().latest() &&
-                window->procedure()->digest().latest()->insertion_depth_mm > 3.0,
-            20000);
+        ASSERT_NO_FATAL_FAILURE(test::insertBeyond(*window, 3.0, 20000));
     }
     void TearDown() override {
         window->procedure()->stop();
@@ -58,6 +52,9 @@ TEST_F(TipPositionTest, ATipOutsideTheWorkspaceStopsTheMotion) {
         Workspace::rect(t.x() - 40.0, t.y() + 40.0, t.x() + 40.0, t.y() + 190.0)));
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Faulted, 2000);
     EXPECT_NE(banner().indexOf(QStringLiteral("left the workspace")), -1) << banner().toStdString();
+    // Telemetry of the cycles before the stop may still be on its way to the GUI thread (at
+    // 25 times real speed 4 ms of it are 0.1 mm): measure the hold once that has arrived.
+    QTest::qWait(300);
     const double depth = window->procedure()->digest().latest()->insertion_depth_mm;
     QTest::qWait(300);
     EXPECT_NEAR(window->procedure()->digest().latest()->insertion_depth_mm, depth, 0.05)
@@ -78,10 +75,16 @@ TEST_F(TipPositionTest, ATipInsideASafetyMarginWarnsOnceAndGoesOn) {
     // An obstacle beside the needle, its rim half the margin from the tip.
     // The replanning this edit starts may show its own banner after ours: watch the notices.
     QSignalSpy notices(window->procedure(), &ProcedureController::notice);
-    // Large, on the side the needle turns away from, so that at 25 times real speed the tip is
-    // still inside the margin at the next tick (the rim moves away slowly as it goes down).
-    const Eigen::Vector2d centre = tip() - Eigen::Vector2d(30.0 + 0.5 * margin, 0.0);
-    ASSERT_TRUE(window->document()->addObstacle({"vessel-2", Circle{centre, 30.0}}));
+    // A strip along the needle's way, on the side it turns away from: at 25 times real speed
+    // the tip is still inside the margin for ~20 mm of insertion (about a second), however late
+    // the next tick comes on a loaded machine.
+    const Eigen::Vector2d t = tip();
+    const double rim = t.x() - 0.5 * margin;
+    ASSERT_TRUE(window->document()->addObstacle(
+        {"vessel-2", Polygon{{{rim - 5.0, t.y() - 10.0},
+                              {rim, t.y() - 10.0},
+                              {rim, t.y() + 80.0},
+                              {rim - 5.0, t.y() + 80.0}}}}));
     const auto warnings = [&notices] {
         int n = 0;
         for (const QList<QVariant>& args : notices) {

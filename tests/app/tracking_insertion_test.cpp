@@ -11,6 +11,7 @@
 #include "app/console/simulated_rig_session.h"
 #include "core/session/session_files.h"
 #include "core/session/session_reader.h"
+#include "tests/support/console_helpers.h"
 #include "widgets/common/core_metatypes.h"
 
 // The console's camera pipeline on the simulated rig: the simulated webcam films the phantom
@@ -58,11 +59,7 @@ class TrackingInsertionTest : public ::testing::Test {
     }
     void insertToTheEnd() {
         QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
-        window->action("plan")->trigger();
-        QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
-        window->action("start")->trigger();
-        ASSERT_EQ(window->procedure()->phase(), RunPhase::Inserting)
-            << window->noticeBanner()->text().toStdString();
+        ASSERT_NO_FATAL_FAILURE(test::planAndStart(*window));
         QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Done ||
                                      window->procedure()->phase() == RunPhase::Faulted,
                                  180000);
@@ -147,13 +144,7 @@ TEST_F(TrackingInsertionTest, WithTrackingOffTheTrackedTipIsOnlyShown) {
     widgets::registerCoreMetaTypes();
     QSignalSpy tracked(window->procedure(), &ProcedureController::trackedTip);
     QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
-    window->action("plan")->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
-    window->action("start")->trigger();
-    ASSERT_EQ(window->procedure()->phase(), RunPhase::Inserting);
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->digest().latest() &&
-                                 window->procedure()->digest().latest()->insertion_depth_mm > 30.0,
-                             60000);
+    ASSERT_NO_FATAL_FAILURE(test::insertBeyond(*window, 30.0, 60000));
     EXPECT_GT(tracked.count(), 10);                   // the tracker runs and its tip is shown...
     EXPECT_EQ(window->procedure()->tipUpdates(), 0);  // ...but nothing is fed back
     EXPECT_EQ(window->procedure()->replans(), 0);
@@ -170,9 +161,7 @@ TEST_F(TrackingInsertionTest, WithTrackingOffTheTrackedTipIsOnlyShown) {
 TEST_F(TrackingInsertionTest, ACameraThatStopsSendingFramesPausesATrackedInsertion) {
     open(true);
     QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
-    window->action("plan")->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
-    window->action("start")->trigger();
+    ASSERT_NO_FATAL_FAILURE(test::planAndStart(*window));
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->trackedFrames() > 10, 20000);
     QElapsedTimer since_freeze;
     window->camera()->injectFrozenCamera(true);
@@ -208,12 +197,7 @@ TEST_F(TrackingInsertionTest, ACameraThatStopsSendingFramesPausesATrackedInserti
 TEST_F(TrackingInsertionTest, AFrozenCameraPausesAManualInsertionToo) {
     open(false);
     QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
-    window->action("plan")->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
-    window->action("start")->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->digest().latest() &&
-                                 window->procedure()->digest().latest()->insertion_depth_mm > 1.0,
-                             20000);
+    ASSERT_NO_FATAL_FAILURE(test::insertBeyond(*window, 1.0, 20000));
     window->camera()->injectFrozenCamera(true);
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Paused, 5000);
     EXPECT_NE(window->noticeBanner()->text().indexOf(QStringLiteral("image is frozen")), -1)
@@ -230,9 +214,7 @@ TEST_F(TrackingInsertionTest, AFrozenCameraPausesAManualInsertionToo) {
 TEST_F(TrackingInsertionTest, WithTheContinuePolicyAFrozenCameraOnlyWarns) {
     open(true, CameraStallPolicy::Continue);
     QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
-    window->action("plan")->trigger();
-    QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Planned, 10000);
-    window->action("start")->trigger();
+    ASSERT_NO_FATAL_FAILURE(test::planAndStart(*window));
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->trackedFrames() > 10, 20000);
     window->camera()->injectFrozenCamera(true);
     QTRY_COMPARE_WITH_TIMEOUT(window->noticeBanner()->currentKey(), QStringLiteral("camera-stall"),
