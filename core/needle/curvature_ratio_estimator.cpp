@@ -36,7 +36,11 @@ std::optional<double> CurvatureRatioEstimator::ratio() const {
     if (!std::isfinite(r) || r < settings_.min_ratio || r > settings_.max_ratio) {
         return std::nullopt;
     }
-    return r;
+    // The shrinkage towards the identification (see the header).
+    const double fit_sd = std::sqrt(2.0) * settings_.heading_error_rad / (max_c_ - min_c_);
+    const double prior_var = settings_.identified_ratio_sd * settings_.identified_ratio_sd;
+    const double w = prior_var / (prior_var + fit_sd * fit_sd);
+    return 1.0 + w * (r - 1.0);
 }
 
 std::optional<double> CurvatureRatioEstimator::observe(double heading_rad) {

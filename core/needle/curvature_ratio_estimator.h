@@ -13,6 +13,17 @@
 // samples (rather than differences of neighbours) keeps the tracker's per-frame heading noise
 // from dominating: the slope's error falls as 1 / (spread of C * sqrt(samples)). The fit is
 // reported once the commanded turn spans `min_commanded_turn_rad`.
+//
+// The tracker's heading errors are correlated from frame to frame (a bias that drifts over
+// millimetres, not white noise), so the residuals of the line understate how wrong the slope
+// can be: over a short spread of C one such bias at either end moves it by
+// sqrt(2) heading_error / spread. The estimate reported is therefore the fit shrunk towards the
+// identification (r = 1), weighted by their variances -- the posterior mean of r with the
+// identified kappa_max as a prior of standard deviation `identified_ratio_sd`:
+//   w = sd_prior^2 / (sd_prior^2 + sd_fit^2),  r = 1 + w (r_fit - 1).
+// Early in the turn the identification wins; once the turn spans a few tenths of a radian
+// the measurement does. Without it a fit over 1.7 degrees of turn swung kappa_max from +46 %
+// to -35 % within 7 mm (narrow-gap, seed 1; the truth was -6 %) and made the gap unplannable.
 namespace needlesteer {
 
 struct CurvatureRatioSettings {
@@ -20,6 +31,13 @@ struct CurvatureRatioSettings {
     int min_samples = 20;
     double min_ratio = 0.5;  // a fit outside [min, max] is the tracker's, not the tissue's
     double max_ratio = 1.5;
+    // The tracker's heading error, correlated over millimetres: measured on the simulated rig
+    // (tracked minus true heading, 9 runs of three examples) 0.003-0.01 rad rms per 10 mm of
+    // depth, with episodes of 0.02-0.04 rad while little needle is visible; 0.02 covers those.
+    // And how far the tissue along the path may curve from the identified kappa_max (the
+    // paper-single-arc scenario: 12 %). 0.01 rad instead left narrow-gap seed 1 colliding.
+    double heading_error_rad = 0.02;
+    double identified_ratio_sd = 0.15;
     // The ratio in force is replaced only when the fit has moved by more than this: each
     // replacement replans, and a fit wandering by a percent is noise, not news.
     double min_change = 0.02;

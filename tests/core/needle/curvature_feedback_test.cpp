@@ -13,7 +13,9 @@ namespace {
 // A needle that curves at 0.875 of the commanded curvature, its heading seen with 0.3 deg of
 // noise every 0.1 mm: the fit recovers the ratio to within a percent.
 TEST(CurvatureRatioEstimator, RecoversTheRatioFromNoisyHeadings) {
-    CurvatureRatioEstimator fit;
+    CurvatureRatioSettings settings;
+    settings.heading_error_rad = degToRad(0.3);  // the noise below: the prior weighs 6 %
+    CurvatureRatioEstimator fit(settings);
     std::mt19937 rng(7);
     std::normal_distribution<double> noise(0.0, degToRad(0.3));
     const double commanded = 0.003;  // 1/mm
@@ -28,10 +30,12 @@ TEST(CurvatureRatioEstimator, RecoversTheRatioFromNoisyHeadings) {
     EXPECT_NEAR(*fit.ratio(), 0.875, 0.01);
 }
 
-// The ratio the plans use changes only when the fit has moved by more than 2 %: once to the
+// The ratio the plans use changes only when the fit has moved by more than 2 %: towards the
 // needle's 0.875, then not again while the fit stays within it.
 TEST(CurvatureRatioEstimator, TheRatioInForceChangesOnlyWhenTheFitMoves) {
-    CurvatureRatioEstimator fit;
+    CurvatureRatioSettings settings;
+    settings.heading_error_rad = degToRad(0.3);
+    CurvatureRatioEstimator fit(settings);
     EXPECT_EQ(fit.ratioInForce(), 1.0);
     const double commanded = 0.003;
     double heading = degToRad(92.0);
@@ -44,10 +48,37 @@ TEST(CurvatureRatioEstimator, TheRatioInForceChangesOnlyWhenTheFitMoves) {
             EXPECT_EQ(*r, fit.ratioInForce());
         }
     }
+    // The estimate walks from 1 towards 0.875 as the turn grows (the shrinkage), each change
+    // more than 2 %: at least one, at most 12.5 / 2 = 6.
     EXPECT_GE(changes, 1);
-    EXPECT_LE(changes, 3);
+    EXPECT_LE(changes, 6);
     EXPECT_NEAR(fit.ratioInForce(), 0.875, 0.021);
     EXPECT_EQ(fit.samples(), 600);
+}
+
+// The fit is shrunk towards the identification by the variances (header): with the default
+// 0.02 rad heading error and a prior sd of 0.15, a needle curving 1.46 times kappa_max seen
+// over exactly 0.03 rad of commanded turn gives sd_fit = sqrt(2) 0.02 / 0.03 = 0.943,
+// w = 0.0225 / (0.0225 + 0.889) = 0.0247 and r = 1 + 0.0247 * 0.46 = 1.0114; over 0.5 rad
+// sd_fit = 0.0566, w = 0.875 and r = 1.402.
+TEST(CurvatureRatioEstimator, AShortTurnMovesTheRatioLittleALongOneMuch) {
+    const double commanded = 0.01;  // 1/mm, exact headings
+    auto fitOver = [&](double turn_rad) {
+        CurvatureRatioEstimator fit;
+        const int steps = 200;
+        for (int i = 0; i <= steps; ++i) {
+            fit.addCommanded(i == 0 ? 0.0 : turn_rad / commanded / steps, commanded);
+            fit.addObservation(1.46 * turn_rad * i / steps);
+        }
+        return fit.ratio();
+    };
+    const auto short_turn = fitOver(0.0301);  // just over the 0.03 the fit needs
+    ASSERT_TRUE(short_turn.has_value());
+    EXPECT_NEAR(*short_turn, 1.0114, 2e-4);
+    const auto long_turn = fitOver(0.5);
+    ASSERT_TRUE(long_turn.has_value());
+    EXPECT_NEAR(*long_turn, 1.0 + 0.46 * 0.0225 / (0.0225 + 2.0 * 0.0004 / 0.25), 1e-6);
+    EXPECT_NEAR(*long_turn, 1.402, 1e-3);
 }
 
 TEST(CurvatureRatioEstimator, SaysNothingUntilTheCommandedTurnSpansEnough) {
