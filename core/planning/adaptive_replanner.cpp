@@ -71,7 +71,8 @@ const char* toString(ReplanOutcome outcome) {
     return "unknown";
 }
 
-AdaptiveReplanner::AdaptiveReplanner(ArcRrtOptions options) : options_(options) {}
+AdaptiveReplanner::AdaptiveReplanner(ArcRrtOptions options, double clearance_slack_mm)
+    : options_(options), clearance_slack_mm_(clearance_slack_mm) {}
 
 void AdaptiveReplanner::reset() {
     current_.reset();
@@ -89,6 +90,9 @@ ReplanResult AdaptiveReplanner::fromRrt(const PlanningProblem& problem,
                                         ReplanOutcome outcome) {
     ArcRrtOptions options = options_;
     options.margin_override_mm = margin_mm;
+    if (current_ && outcome == ReplanOutcome::replanned) {
+        options.waypoint_cache = remainingWaypoints(*current_, problem.start_depth_mm, 2.0);
+    }
     const PlanResult rrt = ArcRrtPlanner(options).solve(problem, termination);
     ReplanResult r;
     r.iterations = rrt.iterations;
@@ -171,7 +175,7 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
     }
 
     // A collision in the re-fitted arcs, or a curvature beyond kappa_max: plan anew.
-    r = fromRrt(problem, termination, margin, ReplanOutcome::replanned);
+    r = replanWithSlack(problem, termination, margin);
     if (r.outcome == ReplanOutcome::kept_previous) {
         if (auto arc = closestApproach(problem, validator)) {
             const double miss = (arc->end().position - problem.target.position).norm();
@@ -194,6 +198,29 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
     }
     r.time_ms = elapsedMs(started);
     return r;
+}
+
+// Mid-insertion, the needle will drift from any plan (the tissue curves it more or less
+// than kappa_max says, the tip is seen to a fraction of a millimetre) and only the next
+// replan catches it. A plan that merely keeps the margin leaves that drift nothing: the RRT
+// stops at the first valid path and the simplifier pulls it tight, so in a tight spot it runs
+// along the margin, and a needle curving a few percent less is inside it within
+// millimetres. So a replan asks first for `clearance_slack_mm` more than the margin, then
+// half of it, and only then for the margin itself.
+ReplanResult AdaptiveReplanner::replanWithSlack(const PlanningProblem& problem,
+                                                const TerminationCondition& termination,
+                                                double margin_mm) {
+    for (const double fraction : {1.0, 0.5}) {
+        if (clearance_slack_mm_ <= 0.0) {
+            break;
+        }
+        ReplanResult r = fromRrt(problem, termination, margin_mm + fraction * clearance_slack_mm_,
+                                 ReplanOutcome::replanned);
+        if (r.outcome == ReplanOutcome::replanned) {
+            return r;
+        }
+    }
+    return fromRrt(problem, termination, margin_mm, ReplanOutcome::replanned);
 }
 
 std::optional<Arc> AdaptiveReplanner::closestApproach(const PlanningProblem& problem,

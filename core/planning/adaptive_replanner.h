@@ -55,7 +55,9 @@ struct ReplanResult {
 
 class AdaptiveReplanner {
   public:
-    explicit AdaptiveReplanner(ArcRrtOptions options = {});
+    // clearance_slack_mm: see replanWithSlack() (0 plans every replan at the margin, as the
+    // seed's planner does).
+    explicit AdaptiveReplanner(ArcRrtOptions options = {}, double clearance_slack_mm = 1.0);
 
     // A first plan from problem.start (discarding any plan in force).
     ReplanResult plan(const PlanningProblem& problem, const TerminationCondition& termination);
@@ -71,10 +73,13 @@ class AdaptiveReplanner {
   private:
     static std::optional<Arc> closestApproach(const PlanningProblem& problem,
                                               const ArcMotionValidator& validator);
+    ReplanResult replanWithSlack(const PlanningProblem& problem,
+                                 const TerminationCondition& termination, double margin_mm);
     ReplanResult fromRrt(const PlanningProblem& problem, const TerminationCondition& termination,
                          double margin_mm, ReplanOutcome outcome);
 
     ArcRrtOptions options_;
+    double clearance_slack_mm_ = 1.0;
     std::optional<Plan> current_;
     bool reaches_target_ = false;
     std::uint64_t next_id_ = 1;

@@ -177,7 +177,15 @@ PlanResult ArcRrtPlanner::solve(const PlanningProblem& problem,
         }
         ++iterations;
         Eigen::Vector2d sample;
-        if (rng.uniform01() < problem.settings.goal_bias) {
+        // (No draw for the cache without one: a first plan's random stream stays the seed's.)
+        if (!options_.waypoint_cache.empty() && rng.uniform01() < options_.waypoint_bias) {
+            const auto& cache = options_.waypoint_cache;
+            const auto i = std::min(cache.size() - 1,
+                                    static_cast<std::size_t>(rng.uniform01() * cache.size()));
+            const double r = options_.waypoint_spread_mm * std::sqrt(rng.uniform01());
+            const double a = rng.uniform(-kPi, kPi);
+            sample = cache[i] + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+        } else if (rng.uniform01() < problem.settings.goal_bias) {
             // Goal bias: a point of the target disc. Every new node tries the arc to the
             // centre anyway, so the bias adds nodes close to the target, from which the centre
             // is then tried; paths always end exactly on the centre.

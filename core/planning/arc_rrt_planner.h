@@ -34,6 +34,13 @@ struct ArcRrtOptions {
     // Safety margin actually enforced; negative = the problem's. The replanner lowers it to
     // the tip's own clearance when the tip is already closer than the margin.
     double margin_override_mm = -1.0;
+    // Points of the plan in force ahead of the tip, for a replan (the waypoint cache of
+    // Bruce and Veloso's execution-extended RRT): with probability `waypoint_bias` a sample is
+    // drawn within `waypoint_spread_mm` of one of them instead of uniformly. A narrow passage
+    // the previous plan threads is then searched where it is, not found again by chance.
+    std::vector<Eigen::Vector2d> waypoint_cache;
+    double waypoint_bias = 0.3;
+    double waypoint_spread_mm = 1.5;
 };
 
 struct PlanResult {
