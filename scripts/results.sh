@@ -121,7 +121,7 @@ mean_field() {  # mean of NAME over the per-run lines
     echo "- Collisions are those of the simulated true tip with the obstacles as they are at that"
     echo "  moment; the planner's safety margin is not counted as a collision."
     echo "- Beyond the seeds shown (checked on seeds 1-40 of each with obstacles, tracking): no"
-    echo "  collision on narrow-gap, obstacle-detour reaches 93% (the rest end 1.7-2.4 mm off, next"
+    echo "  collision on narrow-gap, obstacle-detour reaches 95% (the other two end 1.4 and 2.0 mm off, next"
     echo "  to the vessel). Before replans kept clearance to spare and searched along the plan in"
     echo "  force (docs/planner.md, Adaptive replanning) seed 1 of narrow-gap clipped the left bone"
     echo "  by 0.54 mm and obstacle-detour reached 78%."

@@ -33,10 +33,12 @@ struct CurvatureRatioSettings {
     double max_ratio = 1.5;
     // The tracker's heading error, correlated over millimetres: measured on the simulated rig
     // (tracked minus true heading, 9 runs of three examples) 0.003-0.01 rad rms per 10 mm of
-    // depth, with episodes of 0.02-0.04 rad while little needle is visible; 0.02 covers those.
-    // And how far the tissue along the path may curve from the identified kappa_max (the
-    // paper-single-arc scenario: 12 %). 0.01 rad instead left narrow-gap seed 1 colliding.
-    double heading_error_rad = 0.02;
+    // depth, with episodes of 0.02-0.04 rad while little needle is visible. And how far the
+    // tissue along the path may curve from the identified kappa_max (the paper-single-arc
+    // scenario: 12 %). 0.02 rad was measured too: it learnt paper-single-arc's weaker tissue
+    // so late that the seed's single arc (which needs all of kappa_max at the end) ended
+    // 0.55 mm off instead of 0.29; 0.01 keeps narrow-gap free of collisions (seeds 1-40).
+    double heading_error_rad = 0.01;
     double identified_ratio_sd = 0.15;
     // The ratio in force is replaced only when the fit has moved by more than this: each
     // replacement replans, and a fit wandering by a percent is noise, not news.

@@ -97,12 +97,8 @@ TEST(ClosedLoopSimulation, EveryModeCompletesOnEveryExample) {
 }
 
 // Tracking on the examples with obstacles (paper-single-arc above), each at its own
-// simulation seed (the first run of docs/results.md): complete, never touching an obstacle,
-// on the target -- except obstacle-detour's seed 3, which ends 2.0 mm off: from 60 mm in, the
-// only arc onto the target passes the vessel at exactly the 2 mm margin, the tip is a little
-// off it, no plan keeping the margin is left and the needle steers to the closest approach.
-// (One of the 7 % of seeds 1-40 that miss; it reached before replans asked for clearance to
-// spare, while 9 others missed.)
+// simulation seed (the first run of docs/results.md): complete, on the target, never touching
+// an obstacle.
 TEST(ClosedLoopSimulation, TrackingReachesTheExamplesWithoutCollision) {
     for (const char* name : {"obstacle-detour", "narrow-gap", "moving-target"}) {
         const Scenario s = example(name);
@@ -110,11 +106,7 @@ TEST(ClosedLoopSimulation, TrackingReachesTheExamplesWithoutCollision) {
         EXPECT_EQ(r.end_reason, "plan_complete") << name;
         EXPECT_FALSE(r.collided) << name;
         EXPECT_GT(r.min_clearance_mm, 0.0) << name;
-        if (std::string(name) == "obstacle-detour") {
-            EXPECT_LT(r.final_error_mm, 2.5) << name;
-        } else {
-            EXPECT_TRUE(r.reached) << name << ": " << r.final_error_mm << " mm";
-        }
+        EXPECT_TRUE(r.reached) << name << ": " << r.final_error_mm << " mm";
     }
 }
 

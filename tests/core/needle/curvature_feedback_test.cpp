@@ -14,7 +14,7 @@ namespace {
 // noise every 0.1 mm: the fit recovers the ratio to within a percent.
 TEST(CurvatureRatioEstimator, RecoversTheRatioFromNoisyHeadings) {
     CurvatureRatioSettings settings;
-    settings.heading_error_rad = degToRad(0.3);  // the noise below: the prior weighs 6 %
+    settings.heading_error_rad = degToRad(0.3);  // the noise below: the prior weighs 1.5 %
     CurvatureRatioEstimator fit(settings);
     std::mt19937 rng(7);
     std::normal_distribution<double> noise(0.0, degToRad(0.3));
@@ -57,10 +57,10 @@ TEST(CurvatureRatioEstimator, TheRatioInForceChangesOnlyWhenTheFitMoves) {
 }
 
 // The fit is shrunk towards the identification by the variances (header): with the default
-// 0.02 rad heading error and a prior sd of 0.15, a needle curving 1.46 times kappa_max seen
-// over exactly 0.03 rad of commanded turn gives sd_fit = sqrt(2) 0.02 / 0.03 = 0.943,
-// w = 0.0225 / (0.0225 + 0.889) = 0.0247 and r = 1 + 0.0247 * 0.46 = 1.0114; over 0.5 rad
-// sd_fit = 0.0566, w = 0.875 and r = 1.402.
+// 0.01 rad heading error and a prior sd of 0.15, a needle curving 1.46 times kappa_max seen
+// over 0.0301 rad of commanded turn gives sd_fit = sqrt(2) 0.01 / 0.0301 = 0.470,
+// w = 0.0225 / (0.0225 + 0.2208) = 0.0925 and r = 1 + 0.0925 * 0.46 = 1.0426; over 0.5 rad
+// sd_fit = 0.0283, w = 0.966 and r = 1.444.
 TEST(CurvatureRatioEstimator, AShortTurnMovesTheRatioLittleALongOneMuch) {
     const double commanded = 0.01;  // 1/mm, exact headings
     auto fitOver = [&](double turn_rad) {
@@ -74,11 +74,11 @@ TEST(CurvatureRatioEstimator, AShortTurnMovesTheRatioLittleALongOneMuch) {
     };
     const auto short_turn = fitOver(0.0301);  // just over the 0.03 the fit needs
     ASSERT_TRUE(short_turn.has_value());
-    EXPECT_NEAR(*short_turn, 1.0114, 2e-4);
+    EXPECT_NEAR(*short_turn, 1.0426, 2e-4);
     const auto long_turn = fitOver(0.5);
     ASSERT_TRUE(long_turn.has_value());
-    EXPECT_NEAR(*long_turn, 1.0 + 0.46 * 0.0225 / (0.0225 + 2.0 * 0.0004 / 0.25), 1e-6);
-    EXPECT_NEAR(*long_turn, 1.402, 1e-3);
+    EXPECT_NEAR(*long_turn, 1.0 + 0.46 * 0.0225 / (0.0225 + 2.0 * 0.0001 / 0.25), 1e-6);
+    EXPECT_NEAR(*long_turn, 1.444, 1e-3);
 }
 
 TEST(CurvatureRatioEstimator, SaysNothingUntilTheCommandedTurnSpansEnough) {
