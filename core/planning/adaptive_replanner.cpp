@@ -87,12 +87,11 @@ ReplanResult AdaptiveReplanner::plan(const PlanningProblem& problem,
 
 ReplanResult AdaptiveReplanner::fromRrt(const PlanningProblem& problem,
                                         const TerminationCondition& termination, double margin_mm,
-                                        ReplanOutcome outcome) {
+                                        ReplanOutcome outcome,
+                                        const std::vector<Eigen::Vector2d>& waypoint_cache) {
     ArcRrtOptions options = options_;
     options.margin_override_mm = margin_mm;
-    if (current_ && outcome == ReplanOutcome::replanned) {
-        options.waypoint_cache = remainingWaypoints(*current_, problem.start_depth_mm, 2.0);
-    }
+    options.waypoint_cache = waypoint_cache;
     const PlanResult rrt = ArcRrtPlanner(options).solve(problem, termination);
     ReplanResult r;
     r.iterations = rrt.iterations;
@@ -210,17 +209,21 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
 ReplanResult AdaptiveReplanner::replanWithSlack(const PlanningProblem& problem,
                                                 const TerminationCondition& termination,
                                                 double margin_mm) {
-    for (const double fraction : {1.0, 0.5}) {
-        if (clearance_slack_mm_ <= 0.0) {
-            break;
-        }
-        ReplanResult r = fromRrt(problem, termination, margin_mm + fraction * clearance_slack_mm_,
-                                 ReplanOutcome::replanned);
-        if (r.outcome == ReplanOutcome::replanned) {
-            return r;
+    // The plan in force's points ahead, as the RRT's waypoint cache (arc_rrt_planner.h).
+    const std::vector<Eigen::Vector2d> cache =
+        current_ ? remainingWaypoints(*current_, problem.start_depth_mm, 2.0)
+                 : std::vector<Eigen::Vector2d>{};
+    if (clearance_slack_mm_ > 0.0) {
+        for (const double fraction : {1.0, 0.5}) {
+            ReplanResult r = fromRrt(problem, termination,
+                                     margin_mm + fraction * clearance_slack_mm_,
+                                     ReplanOutcome::replanned, cache);
+            if (r.outcome == ReplanOutcome::replanned) {
+                return r;
+            }
         }
     }
-    return fromRrt(problem, termination, margin_mm, ReplanOutcome::replanned);
+    return fromRrt(problem, termination, margin_mm, ReplanOutcome::replanned, cache);
 }
 
 std::optional<Arc> AdaptiveReplanner::closestApproach(const PlanningProblem& problem,

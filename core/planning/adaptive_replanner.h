@@ -76,7 +76,8 @@ class AdaptiveReplanner {
     ReplanResult replanWithSlack(const PlanningProblem& problem,
                                  const TerminationCondition& termination, double margin_mm);
     ReplanResult fromRrt(const PlanningProblem& problem, const TerminationCondition& termination,
-                         double margin_mm, ReplanOutcome outcome);
+                         double margin_mm, ReplanOutcome outcome,
+                         const std::vector<Eigen::Vector2d>& waypoint_cache = {});
 
     ArcRrtOptions options_;
     double clearance_slack_mm_ = 1.0;

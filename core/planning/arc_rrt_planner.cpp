@@ -115,6 +115,14 @@ class FreeSpaceSampler {
     BoundingBox box_;
 };
 
+// A point uniformly distributed over the disc (radius first, then angle: the order the
+// goal bias has always drawn them in, so seeded plans stay as they were).
+Eigen::Vector2d pointInDisc(RandomSource& rng, const Eigen::Vector2d& centre, double radius) {
+    const double r = radius * std::sqrt(rng.uniform01());
+    const double a = rng.uniform(-kPi, kPi);
+    return centre + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+}
+
 }  // namespace
 
 PlanResult ArcRrtPlanner::solve(const PlanningProblem& problem) const {
@@ -182,16 +190,12 @@ PlanResult ArcRrtPlanner::solve(const PlanningProblem& problem,
             const auto& cache = options_.waypoint_cache;
             const auto i = std::min(cache.size() - 1,
                                     static_cast<std::size_t>(rng.uniform01() * cache.size()));
-            const double r = options_.waypoint_spread_mm * std::sqrt(rng.uniform01());
-            const double a = rng.uniform(-kPi, kPi);
-            sample = cache[i] + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+            sample = pointInDisc(rng, cache[i], options_.waypoint_spread_mm);
         } else if (rng.uniform01() < problem.settings.goal_bias) {
             // Goal bias: a point of the target disc. Every new node tries the arc to the
             // centre anyway, so the bias adds nodes close to the target, from which the centre
             // is then tried; paths always end exactly on the centre.
-            const double r = target_radius * std::sqrt(rng.uniform01());
-            const double a = rng.uniform(-kPi, kPi);
-            sample = target + r * Eigen::Vector2d(std::cos(a), std::sin(a));
+            sample = pointInDisc(rng, target, target_radius);
         } else if (!sampler.sample(rng, &sample)) {
             continue;
         }
