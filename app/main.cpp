@@ -8,8 +8,8 @@
 #include "app/console/console_options.h"
 #include "app/console/console_parts.h"
 #include "app/console/main_window.h"
-#include "app/console/screenshot_run.h"
 #include "app/console/scenario_files.h"
+#include "app/console/screenshot_run.h"
 #include "widgets/common/console_style.h"
 
 // `needlesteer COMMAND ...` runs a command-line command without a display; `--help` and

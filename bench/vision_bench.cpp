@@ -25,7 +25,9 @@ namespace {
 using Clock = std::chrono::steady_clock;
 using namespace needlesteer;
 
-double ms(Clock::duration d) { return std::chrono::duration<double, std::milli>(d).count(); }
+double ms(Clock::duration d) {
+    return std::chrono::duration<double, std::milli>(d).count();
+}
 
 struct Stats {
     double median, p90, max;
@@ -34,7 +36,8 @@ struct Stats {
 Stats stats(std::vector<double> v) {
     std::sort(v.begin(), v.end());
     const auto at = [&](double p) {
-        return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+        return v[std::min(v.size() - 1,
+                          static_cast<std::size_t>(p * static_cast<double>(v.size())))];
     };
     return {at(0.5), at(0.9), v.back()};
 }
@@ -104,8 +107,8 @@ int main() {
         truth.depth_mm = 130.0;
         truth.speed_mm_s = 15.0;
         camera::SimulatedPureInsertion insertion(sim, scene, truth);
-        std::vector<vision::TipTracker> trackers(2, vision::TipTracker({}, rectification.pxPerMm(),
-                                                                       truth.entry));
+        std::vector<vision::TipTracker> trackers(
+            2, vision::TipTracker({}, rectification.pxPerMm(), truth.entry));
         while (!insertion.done()) {
             cv::setNumThreads(1);
             const Clock::time_point t0 = Clock::now();
@@ -132,8 +135,8 @@ int main() {
                 rectification.rectifiedSize().width, rectification.rectifiedSize().height,
                 rectification.pxPerMm(), frames);
     for (const Run& run : runs) {
-        std::printf("\nOpenCV threads: %d (tip found in %d of %zu frames)\n", run.threads, run.found,
-                    frames);
+        std::printf("\nOpenCV threads: %d (tip found in %d of %zu frames)\n", run.threads,
+                    run.found, frames);
         print("rectification (cv::remap)", run.rectify_ms);
         print("tip tracking", run.track_ms);
         print("rectification + tracking", run.total_ms);

@@ -25,8 +25,8 @@ using needlesteer::link::ReadResult;
 
 ReaderPolicy everything() {
     ReaderPolicy p;
-    p.accepted = {MessageKind::String, MessageKind::Status, MessageKind::Transform,
-                  MessageKind::Sensor, MessageKind::Point,  MessageKind::Image,
+    p.accepted = {MessageKind::String,   MessageKind::Status, MessageKind::Transform,
+                  MessageKind::Sensor,   MessageKind::Point,  MessageKind::Image,
                   MessageKind::GetStatus};
     return p;
 }

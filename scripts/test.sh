@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs what is missing, builds, and runs the whole test suite: the unit tests under
+# Installs what is missing, checks the formatting (.clang-format), builds, and runs the
+# whole test suite: the unit tests under
 # AddressSanitizer + UndefinedBehaviorSanitizer first, the threaded tests (control loop,
 # steering loop, link, recorder, controller process) under ThreadSanitizer next, then every
 # test (unit, GUI on the offscreen platform, packaging) on the release build. The last
@@ -7,6 +8,7 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 scripts/install-deps.sh
+scripts/check-format.sh
 export QT_QPA_PLATFORM=offscreen
 jobs=$(nproc)
 

@@ -11,13 +11,13 @@ namespace needlesteer::cli {
 // A usage error: the message says what was wrong and what was expected. Commands turn it
 // into exit status 2 with the message on stderr.
 class UsageError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
 // A small declarative parser for `command POSITIONAL... --flag --option VALUE`.
 class Arguments {
-public:
+  public:
     // Declares an option; `takes_value` options read the next argument (or `--name=value`).
     Arguments& option(const std::string& name, bool takes_value, const std::string& help);
 
@@ -36,7 +36,7 @@ public:
 
     std::string help() const;  // one line per declared option
 
-private:
+  private:
     struct Spec {
         bool takes_value = false;
         std::string help;

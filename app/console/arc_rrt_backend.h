@@ -11,14 +11,14 @@ namespace needlesteer::console {
 // duty-cycle schedule by the ReferenceSelector (section IV-C). Lives in the planner thread:
 // the replanner holds the plan in force, so it is used from that one thread only.
 class ArcRrtBackend : public PlanningBackend {
-public:
+  public:
     // `depth_cap_mm`: the rig's depth limit; the planner uses the smaller of it and the
     // needle's max_depth_mm.
     explicit ArcRrtBackend(double depth_cap_mm);
 
     PlanOutcome plan(const PlanRequest& request, const std::atomic<bool>& cancel) override;
 
-private:
+  private:
     AdaptiveReplanner replanner_;
     double depth_cap_mm_;
 };

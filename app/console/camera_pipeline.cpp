@@ -75,8 +75,8 @@ void CameraPipeline::setRawFramesWanted(bool wanted) {
 }
 
 void CameraPipeline::injectFrozenCamera(bool frozen) {
-    QMetaObject::invokeMethod(worker_, [w = worker_, frozen] { w->setFrozen(frozen); },
-                              Qt::QueuedConnection);
+    QMetaObject::invokeMethod(
+        worker_, [w = worker_, frozen] { w->setFrozen(frozen); }, Qt::QueuedConnection);
 }
 
 void CameraPipeline::onFrame(const ProcessedFrame& frame) {

@@ -11,7 +11,8 @@ ConsoleOptions parseConsoleOptions(const std::vector<std::string>& args) {
         .option("screenshot", true, "perform a simulated insertion, save a PNG, quit")
         .option("screenshot-depth", true, "insertion depth of the picture, mm (default 40)")
         .option("controller", true, "ADDR:PORT of a needlesteer-controller to drive")
-        .option("slicer", true, "ADDR:PORT to serve 3D Slicer's OpenIGTLinkIF on (e.g. 127.0.0.1:18945)");
+        .option("slicer", true,
+                "ADDR:PORT to serve 3D Slicer's OpenIGTLinkIF on (e.g. 127.0.0.1:18945)");
     parser.parse(args);
     ConsoleOptions options;
     options.config_file = parser.value("config");

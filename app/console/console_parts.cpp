@@ -4,8 +4,8 @@
 
 #include "app/console/arc_rrt_backend.h"
 #include "app/console/remote_rig_session.h"
-#include "hw/link/token_file.h"
 #include "app/console/simulated_rig_session.h"
+#include "hw/link/token_file.h"
 
 namespace needlesteer::console {
 
@@ -26,10 +26,11 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
         case RobotBackend::Simulated:
             parts.world = std::make_shared<SimulatedWorldHub>();
             parts.rig_factory = simulatedRigFactory(parts.config, parts.world);
-            parts.rig_summary =
-                config.robot.simulation_speed > 1.0
-                    ? QObject::tr("Simulated rig, simulated time ×%1").arg(config.robot.simulation_speed)
-                    : QObject::tr("Simulated rig, real-time loop %1 Hz").arg(config.control_loop.rate_hz);
+            parts.rig_summary = config.robot.simulation_speed > 1.0
+                                    ? QObject::tr("Simulated rig, simulated time ×%1")
+                                          .arg(config.robot.simulation_speed)
+                                    : QObject::tr("Simulated rig, real-time loop %1 Hz")
+                                          .arg(config.control_loop.rate_hz);
             break;
         case RobotBackend::Remote: {
             // needlesteer-controller on the computer wired to the robot (issue 8): the link
@@ -40,11 +41,12 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
             if (endpoint) {
                 link_config.endpoint = *endpoint;
             } else {
-                parts.warnings.push_back(QObject::tr("robot.controller_address: %1")
-                                             .arg(QString::fromStdString(error)));
+                parts.warnings.push_back(
+                    QObject::tr("robot.controller_address: %1").arg(QString::fromStdString(error)));
             }
             if (!config.robot.controller_token_file.empty()) {
-                if (const auto token = link::readTokenFile(config.robot.controller_token_file, error)) {
+                if (const auto token =
+                        link::readTokenFile(config.robot.controller_token_file, error)) {
                     link_config.token = *token;
                 } else {
                     parts.warnings.push_back(QObject::tr("robot.controller_token_file: %1 (the "
@@ -55,10 +57,12 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
             parts.link = std::make_shared<ControllerLink>(link_config);
             const std::shared_ptr<link::RemoteRig> rig = parts.link->rig();
             const std::string address = config.robot.controller_address;
-            parts.rig_factory = [rig, address](const Scenario&, std::string&) -> std::unique_ptr<RigSession> {
+            parts.rig_factory = [rig, address](const Scenario&,
+                                               std::string&) -> std::unique_ptr<RigSession> {
                 return std::make_unique<RemoteRigSession>(rig, address);
             };
-            parts.rig_summary = QObject::tr("Remote controller %1").arg(QString::fromStdString(address));
+            parts.rig_summary =
+                QObject::tr("Remote controller %1").arg(QString::fromStdString(address));
             break;
         }
     }

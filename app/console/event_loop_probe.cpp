@@ -34,7 +34,8 @@ double EventLoopProbe::latencyP99Ms() const {
 }
 
 double EventLoopProbe::latencyMaxMs() const {
-    return filled_ == 0 ? 0.0 : *std::max_element(lateness_ms_.begin(), lateness_ms_.begin() + filled_);
+    return filled_ == 0 ? 0.0
+                        : *std::max_element(lateness_ms_.begin(), lateness_ms_.begin() + filled_);
 }
 
 }  // namespace needlesteer::console

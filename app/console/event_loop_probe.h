@@ -13,7 +13,7 @@ namespace needlesteer::console {
 class EventLoopProbe : public QObject {
     Q_OBJECT
 
-public:
+  public:
     static constexpr int kIntervalMs = 20;
     explicit EventLoopProbe(QObject* parent = nullptr);
 
@@ -21,7 +21,7 @@ public:
     double latencyMaxMs() const;
     int samples() const { return filled_; }
 
-private:
+  private:
     void onTick();
 
     QTimer timer_;

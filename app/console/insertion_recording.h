@@ -28,7 +28,7 @@ class Recorder;
 namespace needlesteer::console {
 
 class InsertionRecording {
-public:
+  public:
     // The folder sessions go to: $NEEDLESTEER_SESSION_DIR when set, else the user's data
     // folder (~/.local/share/needlesteer/sessions).
     static std::filesystem::path defaultFolder();
@@ -56,7 +56,7 @@ public:
     std::uint64_t dropped() const;
     std::string failure() const;
 
-private:
+  private:
     InsertionRecording() = default;
 
     std::filesystem::path file_;

@@ -15,7 +15,9 @@ void LogPanel::log(LogLevel level, const QString& text) {
     const char* colour = level == LogLevel::Error     ? "#ff6e6e"
                          : level == LogLevel::Warning ? "#ffc46b"
                                                       : "#b0bec5";
-    const char* tag = level == LogLevel::Error ? "ERROR" : level == LogLevel::Warning ? "WARN " : "     ";
+    const char* tag = level == LogLevel::Error     ? "ERROR"
+                      : level == LogLevel::Warning ? "WARN "
+                                                   : "     ";
     last_line_ = time + QStringLiteral("  ") + text;
     appendHtml(QStringLiteral("<span style='color:#6c7a84'>%1</span> "
                               "<span style='color:%2'><b>%3</b> %4</span>")

@@ -12,7 +12,7 @@ enum class LogLevel { Info, Warning, Error };
 class LogPanel : public QPlainTextEdit {
     Q_OBJECT
 
-public:
+  public:
     static constexpr int kMaxLines = 5000;
     explicit LogPanel(QWidget* parent = nullptr);
 
@@ -20,10 +20,10 @@ public:
     int lineCount() const { return blockCount(); }
     QString lastLine() const { return last_line_; }
 
-signals:
+  signals:
     void logged(needlesteer::console::LogLevel level, const QString& text);
 
-private:
+  private:
     QString last_line_;
 };
 

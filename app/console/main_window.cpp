@@ -22,7 +22,8 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     setObjectName(QStringLiteral("mainWindow"));
     setWindowIcon(QIcon(QStringLiteral(":/icons/needlesteer.svg")));
     setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks);
-    procedure_ = new ProcedureController(&document_, std::move(parts_.planner), parts_.rig_factory, this);
+    procedure_ =
+        new ProcedureController(&document_, std::move(parts_.planner), parts_.rig_factory, this);
     probe_ = new EventLoopProbe(this);
     buildView();
     buildDocks();
@@ -62,7 +63,8 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     loadDefaultScenario();  // opens the camera on the example's phantom
     restoreLayout();
     updateRunControls();
-    onPhaseChanged(procedure_->phase(), tr("Mark the workspace, obstacles, entry and target, then press Plan."));
+    onPhaseChanged(procedure_->phase(),
+                   tr("Mark the workspace, obstacles, entry and target, then press Plan."));
 }
 
 MainWindow::~MainWindow() = default;
@@ -131,17 +133,18 @@ void MainWindow::connectControllerLink() {
         return;
     }
     panel_->setLink(parts_.link->describe());
-    connect(parts_.link.get(), &ControllerLink::stateChanged, this,
-            [this](link::LinkState state, const QString& description) {
-                panel_->setLink(description);
-                if (state == link_state_) {
-                    return;
-                }
-                link_state_ = state;
-                log_->log(state == link::LinkState::Connected ? LogLevel::Info : LogLevel::Warning,
-                          tr("Link to the controller at %1: %2.")
-                              .arg(parts_.link->address(), description));
-            });
+    connect(
+        parts_.link.get(), &ControllerLink::stateChanged, this,
+        [this](link::LinkState state, const QString& description) {
+            panel_->setLink(description);
+            if (state == link_state_) {
+                return;
+            }
+            link_state_ = state;
+            log_->log(
+                state == link::LinkState::Connected ? LogLevel::Info : LogLevel::Warning,
+                tr("Link to the controller at %1: %2.").arg(parts_.link->address(), description));
+        });
 }
 
 // Every click, tool edit and log line goes into the session record (issue 7): into the
@@ -155,10 +158,9 @@ void MainWindow::connectSessionRecord() {
     });
     connect(view_, &widgets::PlaneView::clicked, procedure_,
             [this](widgets::PlaneTool tool, const QString& action, double x_mm, double y_mm) {
-                procedure_->noteOperatorEvent(toolEvent(0.0, EventKind::Click,
-                                                        widgets::toolName(tool).toStdString(),
-                                                        action.toStdString(),
-                                                        Eigen::Vector2d(x_mm, y_mm)));
+                procedure_->noteOperatorEvent(
+                    toolEvent(0.0, EventKind::Click, widgets::toolName(tool).toStdString(),
+                              action.toStdString(), Eigen::Vector2d(x_mm, y_mm)));
             });
     auto* undo = new UndoStackWatcher(document_.undoStack(), this);
     connect(undo, &UndoStackWatcher::changed, procedure_,
@@ -166,9 +168,9 @@ void MainWindow::connectSessionRecord() {
                 // An edit is credited to the view's active tool; undo and redo to themselves.
                 const QString tool =
                     kind == QLatin1String("edit") ? widgets::toolName(view_->tool()) : kind;
-                procedure_->noteOperatorEvent(toolEvent(0.0, EventKind::ToolEdit,
-                                                        tool.toStdString(),
-                                                        (kind + QStringLiteral(": ") + text).toStdString()));
+                procedure_->noteOperatorEvent(
+                    toolEvent(0.0, EventKind::ToolEdit, tool.toStdString(),
+                              (kind + QStringLiteral(": ") + text).toStdString()));
             });
 }
 
@@ -224,7 +226,8 @@ void MainWindow::onPlanChanged() {
         if (!tree.empty() || plan->kind == PlanRequest::Kind::Initial) {
             view_->setTree(tree);
         }
-        panel_->setPlanSummary(tr("%1 arc(s), %2 mm").arg(plan->path.size()).arg(plan->path_length_mm, 0, 'f', 1));
+        panel_->setPlanSummary(
+            tr("%1 arc(s), %2 mm").arg(plan->path.size()).arg(plan->path_length_mm, 0, 'f', 1));
     } else {
         view_->setCurrentPlan({}, true);
         view_->setTree({});
@@ -298,10 +301,10 @@ void MainWindow::onNotice(NoticeBanner::Severity severity, const QString& key, c
 
 void MainWindow::closeEvent(QCloseEvent* event) {
     if (procedure_->phase() == RunPhase::Inserting || procedure_->phase() == RunPhase::Paused) {
-        const auto answer = QMessageBox::question(
-            this, tr("Insertion underway"),
-            tr("An insertion is underway. Stop the motion and quit?"),
-            QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
+        const auto answer =
+            QMessageBox::question(this, tr("Insertion underway"),
+                                  tr("An insertion is underway. Stop the motion and quit?"),
+                                  QMessageBox::Yes | QMessageBox::Cancel, QMessageBox::Cancel);
         if (answer != QMessageBox::Yes) {
             event->ignore();
             return;

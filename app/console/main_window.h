@@ -3,8 +3,8 @@
 #include <memory>
 
 #include <QActionGroup>
-#include <QPointer>
 #include <QMainWindow>
+#include <QPointer>
 #include <QTimer>
 
 #include "app/console/calibration_rig.h"
@@ -16,8 +16,8 @@
 #include "app/console/procedure_controller.h"
 #include "app/console/procedure_panel.h"
 #include "hw/link/slicer_server.h"
-#include "widgets/common/scenario_document.h"
 #include "widgets/calibration/calibration_wizard.h"
+#include "widgets/common/scenario_document.h"
 #include "widgets/plots/procedure_plots.h"
 #include "widgets/view/plane_view.h"
 
@@ -33,7 +33,7 @@ namespace needlesteer::console {
 class MainWindow : public QMainWindow {
     Q_OBJECT
 
-public:
+  public:
     // The console on the default configuration (simulated rig), with the paper-single-arc
     // example loaded.
     explicit MainWindow(QWidget* parent = nullptr);
@@ -65,10 +65,10 @@ public:
     widgets::CalibrationWizard* showCalibrationWizard();
     const RigConfig& rigConfig() const { return *parts_.config; }
 
-protected:
+  protected:
     void closeEvent(QCloseEvent* event) override;
 
-private:
+  private:
     void buildView();
     void buildDocks();
     void buildActions();
@@ -97,11 +97,13 @@ private:
     void updateTitle();
     void openDialog();
     void openSessionDialog();
-public:
+
+  public:
     // Opens a recorded session in a review window (File > Open session); false with a
     // message box when the file is not a readable session.
     bool openSessionFile(const QString& path);
-private:
+
+  private:
     void saveDialog(bool ask_path);
     bool maybeDiscardChanges();
     void addRecentFile(const QString& path);

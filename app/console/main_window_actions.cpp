@@ -71,10 +71,11 @@ void MainWindow::buildActions() {
                                QKeySequence::SaveAs, tr("Save the scenario to a new file"));
     auto* example = makeAction(QStringLiteral("openExample"), tr("Open the paper's example"),
                                QKeySequence(), tr("Open the paper-single-arc example scenario"));
-    auto* quit = makeAction(QStringLiteral("quit"), tr("&Quit"), QKeySequence::Quit, tr("Quit the console"));
-    auto* open_session = makeAction(QStringLiteral("openSession"), tr("Open s&ession…"),
-                                    QKeySequence(tr("Ctrl+E")),
-                                    tr("Review a recorded insertion (video, overlays, plots, events)"));
+    auto* quit =
+        makeAction(QStringLiteral("quit"), tr("&Quit"), QKeySequence::Quit, tr("Quit the console"));
+    auto* open_session =
+        makeAction(QStringLiteral("openSession"), tr("Open s&ession…"), QKeySequence(tr("Ctrl+E")),
+                   tr("Review a recorded insertion (video, overlays, plots, events)"));
     connect(open_session, &QAction::triggered, this, &MainWindow::openSessionDialog);
     connect(open, &QAction::triggered, this, &MainWindow::openDialog);
     connect(save, &QAction::triggered, this, [this] { saveDialog(false); });
@@ -100,19 +101,23 @@ void MainWindow::buildActions() {
     auto* fit = makeAction(QStringLiteral("fit"), tr("&Fit to workspace"), QKeySequence(tr("F")),
                            tr("Show the whole workspace"));
     connect(fit, &QAction::triggered, view_, &widgets::PlaneView::fitToScene);
-    auto* snap = makeAction(QStringLiteral("snap"), tr("Snap to 1 mm grid"), QKeySequence(tr("N")),
-                            tr("Snap clicks to a 1 mm grid and angles to 5 degrees (off by default)"));
+    auto* snap =
+        makeAction(QStringLiteral("snap"), tr("Snap to 1 mm grid"), QKeySequence(tr("N")),
+                   tr("Snap clicks to a 1 mm grid and angles to 5 degrees (off by default)"));
     snap->setCheckable(true);
     connect(snap, &QAction::toggled, view_, &widgets::PlaneView::setSnapping);
-    auto* tree = makeAction(QStringLiteral("showTree"), tr("Show RRT tree"), QKeySequence(tr("Shift+T")),
-                            tr("Draw the Arc-RRT tree of the last plan"));
+    auto* tree =
+        makeAction(QStringLiteral("showTree"), tr("Show RRT tree"), QKeySequence(tr("Shift+T")),
+                   tr("Draw the Arc-RRT tree of the last plan"));
     tree->setCheckable(true);
     connect(tree, &QAction::toggled, view_, &widgets::PlaneView::setShowTree);
 
-    auto* settings = makeAction(QStringLiteral("settings"), tr("Rig &configuration…"), QKeySequence(),
-                                tr("Camera, robot, tool, gains, duty cycling, loop and limits"));
+    auto* settings =
+        makeAction(QStringLiteral("settings"), tr("Rig &configuration…"), QKeySequence(),
+                   tr("Camera, robot, tool, gains, duty cycling, loop and limits"));
     connect(settings, &QAction::triggered, this, &MainWindow::showSettings);
-    auto* about = makeAction(QStringLiteral("about"), tr("&About needlesteer"), QKeySequence(), tr("Version"));
+    auto* about = makeAction(QStringLiteral("about"), tr("&About needlesteer"), QKeySequence(),
+                             tr("Version"));
     connect(about, &QAction::triggered, this, &MainWindow::showAbout);
     buildToolActions();
 }
@@ -136,8 +141,9 @@ void MainWindow::buildToolActions() {
         {PlaneTool::TipCorrection, "toolTip", "K"},
     };
     for (const auto& t : tools) {
-        QAction* a = makeAction(QString::fromLatin1(t.name), widgets::toolName(t.tool),
-                                QKeySequence(QString::fromLatin1(t.key)), widgets::toolHint(t.tool));
+        QAction* a =
+            makeAction(QString::fromLatin1(t.name), widgets::toolName(t.tool),
+                       QKeySequence(QString::fromLatin1(t.key)), widgets::toolHint(t.tool));
         a->setIcon(widgets::toolIcon(t.tool));
         a->setCheckable(true);
         a->setData(static_cast<int>(t.tool));
@@ -208,7 +214,8 @@ void MainWindow::buildToolBars() {
     run->setToolButtonStyle(Qt::ToolButtonTextOnly);
     for (const char* name : {"plan", "start", "pause", "resume", "reset"}) {
         run->addAction(action(QString::fromLatin1(name)));
-        if (auto* b = qobject_cast<QToolButton*>(run->widgetForAction(action(QString::fromLatin1(name))))) {
+        if (auto* b = qobject_cast<QToolButton*>(
+                run->widgetForAction(action(QString::fromLatin1(name))))) {
             b->setObjectName(QStringLiteral("runButton"));
         }
     }
@@ -238,9 +245,9 @@ void MainWindow::updateRunControls() {
     const struct {
         const char* name;
         RunAction what;
-    } controls[] = {{"plan", RunAction::Plan},     {"start", RunAction::Start},
-                    {"pause", RunAction::Pause},   {"resume", RunAction::Resume},
-                    {"stop", RunAction::Stop},     {"reset", RunAction::Reset}};
+    } controls[] = {{"plan", RunAction::Plan},   {"start", RunAction::Start},
+                    {"pause", RunAction::Pause}, {"resume", RunAction::Resume},
+                    {"stop", RunAction::Stop},   {"reset", RunAction::Reset}};
     for (const auto& c : controls) {
         action(QString::fromLatin1(c.name))->setEnabled(procedure_->can(c.what));
     }

@@ -43,21 +43,24 @@ void MainWindow::loadDefaultScenario() {
         return;
     }
     document_.reset(load.scenario, QString());
-    log_->log(LogLevel::Info, tr("Opened the example '%1'.").arg(QString::fromStdString(load.scenario.name)));
+    log_->log(LogLevel::Info,
+              tr("Opened the example '%1'.").arg(QString::fromStdString(load.scenario.name)));
     updateTitle();
 }
 
 bool MainWindow::openScenarioFile(const QString& path) {
     if (procedure_->insertionUnderway()) {
-        statusBar()->showMessage(tr("Finish or reset the insertion before opening another scenario."), 8000);
+        statusBar()->showMessage(
+            tr("Finish or reset the insertion before opening another scenario."), 8000);
         return false;
     }
     const ScenarioLoad load = loadScenario(path);
     if (!load.ok) {
         log_->log(LogLevel::Error, tr("Not opened: %1").arg(load.error));
-        showFileError(this, tr("Scenario not opened"),
-                      tr("%1 is not a valid scenario; nothing was changed.").arg(QFileInfo(path).fileName()),
-                      load.error + tr("\n\nFix the file (docs/scenario-format.md) or open another one."));
+        showFileError(
+            this, tr("Scenario not opened"),
+            tr("%1 is not a valid scenario; nothing was changed.").arg(QFileInfo(path).fileName()),
+            load.error + tr("\n\nFix the file (docs/scenario-format.md) or open another one."));
         return false;
     }
     document_.reset(load.scenario, path);
@@ -108,14 +111,16 @@ bool MainWindow::openSessionFile(const QString& path) {
     try {
         replay = std::make_unique<SessionReplay>(path.toStdString());
     } catch (const SessionError& e) {
-        log_->log(LogLevel::Error, tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())));
+        log_->log(LogLevel::Error,
+                  tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())));
         onNotice(NoticeBanner::Severity::Warning, QStringLiteral("open-session"),
                  tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())),
                  tr("Choose a session recorded by needlesteer (.nsession.sqlite)."));
         return false;
     }
     for (const std::string& warning : replay->warnings()) {
-        log_->log(LogLevel::Warning, tr("Session %1: %2").arg(path, QString::fromStdString(warning)));
+        log_->log(LogLevel::Warning,
+                  tr("Session %1: %2").arg(path, QString::fromStdString(warning)));
     }
     // The clock and its ticker live as long as the window: children created after the
     // window's own widgets, so they are deleted after them.
@@ -133,9 +138,10 @@ void MainWindow::saveDialog(bool ask_path) {
     QString path = document_.filePath();
     if (ask_path || path.isEmpty() || path.startsWith(QLatin1Char(':'))) {
         const QString dir = QSettings().value(QString::fromLatin1(kLastDirKey)).toString();
-        const QString name = QString::fromStdString(document_.scenario().name) + QStringLiteral(".json");
-        path = QFileDialog::getSaveFileName(this, tr("Save scenario"), dir + QLatin1Char('/') + name,
-                                            tr("Scenarios (*.json)"));
+        const QString name =
+            QString::fromStdString(document_.scenario().name) + QStringLiteral(".json");
+        path = QFileDialog::getSaveFileName(
+            this, tr("Save scenario"), dir + QLatin1Char('/') + name, tr("Scenarios (*.json)"));
         if (path.isEmpty()) {
             return;
         }
@@ -147,10 +153,10 @@ bool MainWindow::maybeDiscardChanges() {
     if (!document_.isModified()) {
         return true;
     }
-    const auto answer = QMessageBox::question(
-        this, tr("Unsaved changes"),
-        tr("The scenario has changes that are not saved. Discard them?"),
-        QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
+    const auto answer =
+        QMessageBox::question(this, tr("Unsaved changes"),
+                              tr("The scenario has changes that are not saved. Discard them?"),
+                              QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Cancel);
     return answer == QMessageBox::Discard;
 }
 
@@ -187,8 +193,9 @@ void MainWindow::updateTitle() {
     const QString name = document_.filePath().isEmpty()
                              ? QString::fromStdString(document_.scenario().name) + tr(" (example)")
                              : QFileInfo(document_.filePath()).fileName();
-    setWindowTitle(tr("%1%2 — needlesteer %3 operator console")
-                       .arg(name, document_.isModified() ? QStringLiteral(" *") : QString(), kVersion));
+    setWindowTitle(
+        tr("%1%2 — needlesteer %3 operator console")
+            .arg(name, document_.isModified() ? QStringLiteral(" *") : QString(), kVersion));
 }
 
 void MainWindow::restoreLayout() {
@@ -208,28 +215,30 @@ void MainWindow::saveLayout() const {
 void MainWindow::showSettings() {
     auto* dialog = new SettingsDialog(*parts_.config, parts_.config_path, this);
     dialog->setAttribute(Qt::WA_DeleteOnClose);
-    connect(dialog, &SettingsDialog::applied, this, [this](const RigConfig& config, const QString& path) {
-        const bool rig_changed = config.robot.backend != parts_.config->robot.backend ||
-                                 config.robot.controller_address !=
-                                     parts_.config->robot.controller_address ||
-                                 config.robot.controller_token_file !=
-                                     parts_.config->robot.controller_token_file ||
-                                 config.slicer.listen != parts_.config->slicer.listen;
-        *parts_.config = config;  // the next Start builds the rig from it
-        procedure_->setCameraStallPolicy(config.camera.stall_policy);
-        if (rig_changed) {
-            log_->log(LogLevel::Warning,
-                      tr("The robot backend, the controller link and the 3D Slicer server are "
-                         "set up when the console starts: restart the console to use the new "
-                         "ones."));
-        }
-        if (!path.isEmpty()) {
-            parts_.config_path = path;
-        }
-        dc_plot_->setOmegaRef(config.duty_cycle.omega_ref_deg_s);
-        log_->log(LogLevel::Info, tr("Rig configuration applied%1; it takes effect at the next Start.")
-                                      .arg(path.isEmpty() ? QString() : tr(" and saved to %1").arg(path)));
-    });
+    connect(
+        dialog, &SettingsDialog::applied, this,
+        [this](const RigConfig& config, const QString& path) {
+            const bool rig_changed =
+                config.robot.backend != parts_.config->robot.backend ||
+                config.robot.controller_address != parts_.config->robot.controller_address ||
+                config.robot.controller_token_file != parts_.config->robot.controller_token_file ||
+                config.slicer.listen != parts_.config->slicer.listen;
+            *parts_.config = config;  // the next Start builds the rig from it
+            procedure_->setCameraStallPolicy(config.camera.stall_policy);
+            if (rig_changed) {
+                log_->log(LogLevel::Warning,
+                          tr("The robot backend, the controller link and the 3D Slicer server are "
+                             "set up when the console starts: restart the console to use the new "
+                             "ones."));
+            }
+            if (!path.isEmpty()) {
+                parts_.config_path = path;
+            }
+            dc_plot_->setOmegaRef(config.duty_cycle.omega_ref_deg_s);
+            log_->log(LogLevel::Info,
+                      tr("Rig configuration applied%1; it takes effect at the next Start.")
+                          .arg(path.isEmpty() ? QString() : tr(" and saved to %1").arg(path)));
+        });
     dialog->open();
 }
 

@@ -33,9 +33,11 @@ void NoticeBanner::show(Severity severity, const QString& key, const QString& wh
                         : severity == Severity::Warning
                             ? "background:#4a3a14; border:1px solid #f9a825; color:#fff8e1;"
                             : "background:#1f3a4d; border:1px solid #29b6f6; color:#e1f5fe;";
-    setStyleSheet(QStringLiteral("#noticeBanner{%1 border-radius:4px;} QLabel{background:transparent; border:none;}")
-                      .arg(QString::fromLatin1(style)));
-    icon_->setText(severity == Severity::Fault ? QStringLiteral("⛔")
+    setStyleSheet(
+        QStringLiteral(
+            "#noticeBanner{%1 border-radius:4px;} QLabel{background:transparent; border:none;}")
+            .arg(QString::fromLatin1(style)));
+    icon_->setText(severity == Severity::Fault     ? QStringLiteral("⛔")
                    : severity == Severity::Warning ? QStringLiteral("⚠")
                                                    : QStringLiteral("ℹ"));
     QString html = QStringLiteral("<b>%1</b>").arg(what_happened.toHtmlEscaped());
@@ -57,6 +59,8 @@ void NoticeBanner::dismiss() {
     emit dismissed(key);
 }
 
-QString NoticeBanner::text() const { return label_->text(); }
+QString NoticeBanner::text() const {
+    return label_->text();
+}
 
 }  // namespace needlesteer::console

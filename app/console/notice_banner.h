@@ -15,7 +15,7 @@ namespace needlesteer::console {
 class NoticeBanner : public QFrame {
     Q_OBJECT
 
-public:
+  public:
     enum class Severity { Info, Warning, Fault };
 
     explicit NoticeBanner(QWidget* parent = nullptr);
@@ -30,10 +30,10 @@ public:
     QString text() const;
     int repeats() const { return repeats_; }
 
-signals:
+  signals:
     void dismissed(const QString& key);
 
-private:
+  private:
     QLabel* icon_ = nullptr;
     QLabel* label_ = nullptr;
     QPushButton* close_ = nullptr;

@@ -57,7 +57,7 @@ struct PlanOutcome {
 // The planning algorithm as the worker sees it. `cancel` turns true when a newer request
 // supersedes this one (or on shutdown): part of the planner's termination condition.
 class PlanningBackend {
-public:
+  public:
     virtual ~PlanningBackend() = default;
     virtual PlanOutcome plan(const PlanRequest& request, const std::atomic<bool>& cancel) = 0;
 };

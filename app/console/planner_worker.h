@@ -16,16 +16,17 @@ namespace needlesteer::console {
 class PlannerWorker : public QObject {
     Q_OBJECT
 
-public:
-    PlannerWorker(std::unique_ptr<PlanningBackend> backend, const std::atomic<std::uint64_t>* latest);
+  public:
+    PlannerWorker(std::unique_ptr<PlanningBackend> backend,
+                  const std::atomic<std::uint64_t>* latest);
 
-public slots:
+  public slots:
     void plan(const needlesteer::console::PlanRequest& request);
 
-signals:
+  signals:
     void planned(const needlesteer::console::PlanOutcome& outcome);
 
-private:
+  private:
     std::unique_ptr<PlanningBackend> backend_;
     const std::atomic<std::uint64_t>* latest_;
 };
@@ -38,7 +39,7 @@ private:
 class PlannerThread : public QObject {
     Q_OBJECT
 
-public:
+  public:
     explicit PlannerThread(std::unique_ptr<PlanningBackend> backend, QObject* parent = nullptr);
     ~PlannerThread() override;  // cancels, then waits for the thread (bounded)
 
@@ -53,11 +54,11 @@ public:
     // planner watchdog, docs/safety.md).
     qint64 busyForMs() const { return busy_ ? busy_since_.elapsed() : 0; }
 
-signals:
+  signals:
     void planned(const needlesteer::console::PlanOutcome& outcome);
     void busyChanged(bool busy);
 
-private:
+  private:
     void onPlanned(const PlanOutcome& outcome);
 
     QThread thread_;

@@ -77,7 +77,8 @@ Scenario ProcedureController::planningScenario() const {
 
 Configuration ProcedureController::estimatedTip() const {
     if (const auto& last = digest_.latest()) {
-        return Configuration{{last->model_tip_x_mm, last->model_tip_y_mm}, last->model_tip_angle_rad};
+        return Configuration{{last->model_tip_x_mm, last->model_tip_y_mm},
+                             last->model_tip_angle_rad};
     }
     return document_->scenario().entry;
 }
@@ -90,7 +91,9 @@ std::optional<double> ProcedureController::distanceToTarget() const {
     return (tip.position - document_->scenario().target.position).norm();
 }
 
-void ProcedureController::setPhase(const QString& detail) { emit phaseChanged(state_.phase(), detail); }
+void ProcedureController::setPhase(const QString& detail) {
+    emit phaseChanged(state_.phase(), detail);
+}
 
 void ProcedureController::plan() {
     if (planner_ == nullptr) {
@@ -131,10 +134,14 @@ void ProcedureController::onPlanned(const PlanOutcome& outcome) {
     if (!valid) {
         current_plan_.reset();
         emit planChanged();
-        const QString reason = QString::fromStdString(outcome.reason.empty() ? "no path found" : outcome.reason);
-        log(LogLevel::Warning, tr("No plan: %1 (%2 ms)").arg(reason).arg(outcome.planning_time_ms, 0, 'f', 0));
-        emit notice(Severity::Warning, QStringLiteral("plan-failed"), tr("No path reaches the target: %1.").arg(reason),
-                    tr("Move the target or the entry, shrink an obstacle or the safety margin, then Plan again."));
+        const QString reason =
+            QString::fromStdString(outcome.reason.empty() ? "no path found" : outcome.reason);
+        log(LogLevel::Warning,
+            tr("No plan: %1 (%2 ms)").arg(reason).arg(outcome.planning_time_ms, 0, 'f', 0));
+        emit notice(Severity::Warning, QStringLiteral("plan-failed"),
+                    tr("No path reaches the target: %1.").arg(reason),
+                    tr("Move the target or the entry, shrink an obstacle or the safety margin, "
+                       "then Plan again."));
         setPhase(tr("No plan. Change the scenario and press Plan."));
         return;
     }
@@ -181,8 +188,9 @@ void ProcedureController::acceptAdaptivePlan(const PlanOutcome& outcome) {
         rig_->updateSchedule(outcome.schedule);
     }
     emit planChanged();
-    log(LogLevel::Info, tr("Replanned (%1): %2.")
-                            .arg(outcome.adjusted ? tr("arcs adjusted") : tr("new path"), planSummary(outcome)));
+    log(LogLevel::Info,
+        tr("Replanned (%1): %2.")
+            .arg(outcome.adjusted ? tr("arcs adjusted") : tr("new path"), planSummary(outcome)));
     if (!outcome.reaches_target) {
         emit notice(Severity::Warning, QStringLiteral("replan-misses"),
                     tr("The adapted plan no longer reaches the target."),
@@ -231,8 +239,10 @@ void ProcedureController::start() {
     tip_updates_ = 0;
     fault_latched_ = false;
     near_obstacle_ = -1;
-    log(LogLevel::Info, tr("Insertion started on %1.").arg(QString::fromStdString(rig_->description())));
-    setPhase(tr("Inserting. Correct the tip with the Tip tool (K) when it drifts; Esc or Space stops."));
+    log(LogLevel::Info,
+        tr("Insertion started on %1.").arg(QString::fromStdString(rig_->description())));
+    setPhase(
+        tr("Inserting. Correct the tip with the Tip tool (K) when it drifts; Esc or Space stops."));
 }
 
 void ProcedureController::pause() {
@@ -265,9 +275,11 @@ void ProcedureController::stop() {
         if (recording_) {
             recording_->event(runEvent(sessionTime(), EventKind::Stop, "operator stop"));
         }
-        log(LogLevel::Warning, tr("STOP by the operator at %1 mm.").arg(estimatedDepth(), 0, 'f', 1));
-        setPhase(tr("Stopped: no insertion, no spin; the arm holds its pose. Resume continues, "
-                    "Reset starts over."));
+        log(LogLevel::Warning,
+            tr("STOP by the operator at %1 mm.").arg(estimatedDepth(), 0, 'f', 1));
+        setPhase(
+            tr("Stopped: no insertion, no spin; the arm holds its pose. Resume continues, "
+               "Reset starts over."));
     }
 }
 
@@ -304,8 +316,8 @@ double ProcedureController::estimatedDepth() const {
 }
 
 void ProcedureController::correctTip(const Configuration& tip) {
-    const bool moving = state_.phase() == RunPhase::Inserting || state_.phase() == RunPhase::Paused ||
-                        state_.phase() == RunPhase::Stopped;
+    const bool moving = state_.phase() == RunPhase::Inserting ||
+                        state_.phase() == RunPhase::Paused || state_.phase() == RunPhase::Stopped;
     if (!moving) {
         emit notice(Severity::Info, QStringLiteral("tip-not-inserting"),
                     tr("Tip corrections apply during an insertion only."),
@@ -414,7 +426,8 @@ void ProcedureController::tick() {
         }
         emit telemetryBatch(batch_);
     }
-    if (faults != 0 && !fault_latched_ && state_.insertionUnderway() && state_.phase() != RunPhase::Done) {
+    if (faults != 0 && !fault_latched_ && state_.insertionUnderway() &&
+        state_.phase() != RunPhase::Done) {
         raiseFault(QString::fromStdString(rig_->faultDescription(faults)),
                    tr("The arm holds its pose. Read the log, fix the cause, then Reset."));
         return;
@@ -432,7 +445,8 @@ void ProcedureController::tick() {
         }
         if (const auto seen = rig_->observedTip()) {
             detail += tr("; on the image the tip is %1 mm from it")
-                          .arg((seen->position - document_->scenario().target.position).norm(), 0, 'f', 1);
+                          .arg((seen->position - document_->scenario().target.position).norm(), 0,
+                               'f', 1);
         }
         log(LogLevel::Info, detail + QStringLiteral("."));
         endRecording("plan_complete");

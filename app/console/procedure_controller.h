@@ -34,7 +34,7 @@ namespace needlesteer::console {
 class ProcedureController : public QObject {
     Q_OBJECT
 
-public:
+  public:
     // Builds the rig for one insertion of `scenario` (the simulated rig reads its
     // `simulation` truth; a real rig ignores it). Null with `error` when it cannot.
     using RigFactory =
@@ -96,7 +96,7 @@ public:
     // What waits for the next insertion's session (tests).
     const OperatorJournal& journal() const { return journal_; }
 
-public slots:
+  public slots:
     void plan();
     void start();
     void pause();
@@ -116,7 +116,7 @@ public slots:
     // for the next insertion's session.
     void noteOperatorEvent(needlesteer::SessionEvent event);
 
-signals:
+  signals:
     void phaseChanged(needlesteer::console::RunPhase phase, const QString& detail);
     void planChanged();
     void telemetryBatch(const std::vector<needlesteer::TelemetrySample>& batch);
@@ -132,13 +132,14 @@ signals:
     void sessionSaved(const QString& file, bool ok);
     void logMessage(needlesteer::console::LogLevel level, const QString& text);
 
-private:
+  private:
     void onPlanned(const PlanOutcome& outcome);
     void acceptAdaptivePlan(const PlanOutcome& outcome);
     // From the tip `from` seen at insertion depth `depth_mm` (negative: the depth now).
     // Tracking: one more heading for the curvature fit; true when the ratio in force changed.
     bool learnCurvature(double heading_rad);
-    void requestAdaptiveReplan(const Configuration& from, const QString& why, double depth_mm = -1.0);
+    void requestAdaptiveReplan(const Configuration& from, const QString& why,
+                               double depth_mm = -1.0);
     void setPhase(const QString& detail);
     // Stops, latches, says what happened and what to do; `code` names it in the session.
     void raiseFault(const QString& what, const QString& todo, const char* code = "rig_fault");
@@ -183,10 +184,10 @@ private:
     static constexpr double kStaleLookaheadMm = 8.0;
     bool automatic_tracking_ = false;
     void checkCameraStall();
-    void checkRigLink();  // procedure_safety.cpp
-    void checkPlanner();  // procedure_safety.cpp
-    void checkTipPosition();  // procedure_safety.cpp
-    int near_obstacle_ = -1;  // the obstacle whose safety margin the tip is in (warned once)
+    void checkRigLink();           // procedure_safety.cpp
+    void checkPlanner();           // procedure_safety.cpp
+    void checkTipPosition();       // procedure_safety.cpp
+    int near_obstacle_ = -1;       // the obstacle whose safety margin the tip is in (warned once)
     bool planner_warned_ = false;  // for the current busy spell
     QElapsedTimer since_last_frame_;
     bool frames_this_insertion_ = false;

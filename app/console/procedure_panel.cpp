@@ -16,31 +16,47 @@ namespace {
 
 QString phaseTitle(RunPhase phase) {
     switch (phase) {
-        case RunPhase::Editing: return QObject::tr("SET UP");
-        case RunPhase::Planning: return QObject::tr("PLANNING");
-        case RunPhase::Planned: return QObject::tr("READY");
-        case RunPhase::Inserting: return QObject::tr("INSERTING");
-        case RunPhase::Paused: return QObject::tr("PAUSED");
-        case RunPhase::Stopped: return QObject::tr("STOPPED");
-        case RunPhase::Faulted: return QObject::tr("FAULT");
-        case RunPhase::Done: return QObject::tr("DONE");
+        case RunPhase::Editing:
+            return QObject::tr("SET UP");
+        case RunPhase::Planning:
+            return QObject::tr("PLANNING");
+        case RunPhase::Planned:
+            return QObject::tr("READY");
+        case RunPhase::Inserting:
+            return QObject::tr("INSERTING");
+        case RunPhase::Paused:
+            return QObject::tr("PAUSED");
+        case RunPhase::Stopped:
+            return QObject::tr("STOPPED");
+        case RunPhase::Faulted:
+            return QObject::tr("FAULT");
+        case RunPhase::Done:
+            return QObject::tr("DONE");
     }
     return {};
 }
 
 QString phaseColour(RunPhase phase) {
     switch (phase) {
-        case RunPhase::Planned: return QStringLiteral("#2e7d32");
-        case RunPhase::Inserting: return QStringLiteral("#1565c0");
-        case RunPhase::Paused: return QStringLiteral("#8d6e00");
+        case RunPhase::Planned:
+            return QStringLiteral("#2e7d32");
+        case RunPhase::Inserting:
+            return QStringLiteral("#1565c0");
+        case RunPhase::Paused:
+            return QStringLiteral("#8d6e00");
         case RunPhase::Stopped:
-        case RunPhase::Faulted: return QStringLiteral("#b71c1c");
-        case RunPhase::Done: return QStringLiteral("#00695c");
-        default: return QStringLiteral("#37474f");
+        case RunPhase::Faulted:
+            return QStringLiteral("#b71c1c");
+        case RunPhase::Done:
+            return QStringLiteral("#00695c");
+        default:
+            return QStringLiteral("#37474f");
     }
 }
 
-QString number(double v, int decimals) { return QString::number(v, 'f', decimals); }
+QString number(double v, int decimals) {
+    return QString::number(v, 'f', decimals);
+}
 
 }  // namespace
 
@@ -136,8 +152,9 @@ void ProcedurePanel::setTelemetry(const TelemetrySample& s, double max_depth_mm)
     findChild<QLabel*>(QStringLiteral("depth"))
         ->setText(tr("%1 / %2 mm").arg(number(s.insertion_depth_mm, 1), number(max_depth_mm, 0)));
     findChild<QLabel*>(QStringLiteral("dc"))
-        ->setText(tr("%1 %  %2").arg(number(s.dc_reference * 100.0, 1),
-                                     s.direction >= 0 ? tr("(bevel +)") : tr("(bevel −)")));
+        ->setText(tr("%1 %  %2")
+                      .arg(number(s.dc_reference * 100.0, 1),
+                           s.direction >= 0 ? tr("(bevel +)") : tr("(bevel −)")));
     findChild<QLabel*>(QStringLiteral("omega"))
         ->setText(tr("%1 deg/s").arg(number(radToDeg(s.omega_rad_s), 0)));
     findChild<QLabel*>(QStringLiteral("nu"))->setText(tr("%1 mm/s").arg(number(s.nu_mm_s, 2)));
@@ -149,29 +166,34 @@ void ProcedurePanel::setDistanceToTarget(std::optional<double> distance_mm) {
 }
 
 void ProcedurePanel::setCounts(int replans, int tip_updates) {
-    findChild<QLabel*>(QStringLiteral("counts"))->setText(QStringLiteral("%1 / %2").arg(replans).arg(tip_updates));
+    findChild<QLabel*>(QStringLiteral("counts"))
+        ->setText(QStringLiteral("%1 / %2").arg(replans).arg(tip_updates));
 }
 
 void ProcedurePanel::setLoopStatistics(const TelemetryLoopStats& stats, double nominal_rate_hz) {
     if (stats.cycles < 2) {
-        findChild<QLabel*>(QStringLiteral("rate"))->setText(tr("— (nominal %1 Hz)").arg(nominal_rate_hz, 0, 'f', 0));
+        findChild<QLabel*>(QStringLiteral("rate"))
+            ->setText(tr("— (nominal %1 Hz)").arg(nominal_rate_hz, 0, 'f', 0));
         findChild<QLabel*>(QStringLiteral("jitter"))->setText(QStringLiteral("—"));
         findChild<QLabel*>(QStringLiteral("work"))->setText(QStringLiteral("—"));
         return;
     }
     findChild<QLabel*>(QStringLiteral("rate"))->setText(tr("%1 Hz").arg(number(stats.rate_hz, 0)));
     findChild<QLabel*>(QStringLiteral("jitter"))
-        ->setText(tr("%1 / %2 µs").arg(number(stats.wake_latency_p99_us, 0),
-                                       number(stats.wake_latency_max_us, 0)));
-    findChild<QLabel*>(QStringLiteral("work"))->setText(tr("%1 µs").arg(number(stats.cycle_work_p99_us, 1)));
+        ->setText(
+            tr("%1 / %2 µs")
+                .arg(number(stats.wake_latency_p99_us, 0), number(stats.wake_latency_max_us, 0)));
+    findChild<QLabel*>(QStringLiteral("work"))
+        ->setText(tr("%1 µs").arg(number(stats.cycle_work_p99_us, 1)));
 }
 
 void ProcedurePanel::setCurvature(double identified_per_mm, double ratio) {
     const QString kappa = QString::number(identified_per_mm * ratio, 'g', 3);
     findChild<QLabel*>(QStringLiteral("kappa"))
-        ->setText(ratio == 1.0 ? tr("%1 /mm (identified)").arg(kappa)
-                               : tr("%1 /mm (%2 % of identified, fitted)")
-                                     .arg(kappa, number(ratio * 100.0, 0)));
+        ->setText(
+            ratio == 1.0
+                ? tr("%1 /mm (identified)").arg(kappa)
+                : tr("%1 /mm (%2 % of identified, fitted)").arg(kappa, number(ratio * 100.0, 0)));
 }
 
 void ProcedurePanel::setPlanSummary(const QString& summary) {

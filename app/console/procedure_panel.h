@@ -19,7 +19,7 @@ namespace needlesteer::console {
 class ProcedurePanel : public QWidget {
     Q_OBJECT
 
-public:
+  public:
     explicit ProcedurePanel(QWidget* parent = nullptr);
 
     void setPhase(RunPhase phase, const QString& detail);
@@ -44,7 +44,7 @@ public:
     // The text shown for a value (tests read what the operator reads).
     QString valueText(const QString& name) const;
 
-private:
+  private:
     QLabel* addRow(QGridLayout* grid, const QString& name, const QString& caption);
 
     QLabel* phase_ = nullptr;

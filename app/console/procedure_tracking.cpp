@@ -129,8 +129,8 @@ bool ProcedureController::learnCurvature(double heading_rad) {
                             .arg(kappa, 0, 'g', 3)
                             .arg(1.0 / kappa, 0, 'f', 0));
     if (recording_) {
-        recording_->event(logEvent(sessionTime(), "info",
-                                   "curvature ratio " + std::to_string(*r) + " fitted"));
+        recording_->event(
+            logEvent(sessionTime(), "info", "curvature ratio " + std::to_string(*r) + " fitted"));
     }
     return true;
 }

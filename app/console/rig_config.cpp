@@ -25,7 +25,7 @@ std::string describe(const Json& j) {
 // Strict reading of one JSON object: every read names its key path, and finish() rejects
 // the keys nobody asked for (a typo must not silently fall back to a default).
 class ObjectReader {
-public:
+  public:
     ObjectReader(const Json& j, std::string path, const std::string& source)
         : json_(j), path_(std::move(path)), source_(source) {
         if (!j.is_object()) {
@@ -96,8 +96,8 @@ public:
             return fallback;
         }
         if (!j->is_array() || j->size() != N) {
-            fail(pathOf(key), "expected a list of " + std::to_string(N) + " numbers, got " +
-                                  describe(*j));
+            fail(pathOf(key),
+                 "expected a list of " + std::to_string(N) + " numbers, got " + describe(*j));
         }
         std::array<double, N> out{};
         for (std::size_t i = 0; i < N; ++i) {
@@ -137,7 +137,7 @@ public:
         }
     }
 
-private:
+  private:
     const Json& json_;
     std::string path_;
     const std::string& source_;
@@ -232,7 +232,8 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
     RigConfig c;
     ObjectReader r(doc, "", source_name);
     const Json* format = r.find("format");
-    if (format == nullptr || !format->is_string() || format->get<std::string>() != kRigConfigFormat) {
+    if (format == nullptr || !format->is_string() ||
+        format->get<std::string>() != kRigConfigFormat) {
         r.fail("format", std::string("expected \"") + kRigConfigFormat + "\", got " +
                              (format == nullptr ? std::string("nothing") : describe(*format)));
     }
@@ -260,9 +261,10 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
     }
     if (const Json* j = r.object("insertion_pid")) {
         ObjectReader p(*j, "insertion_pid", source_name);
-        for (const auto& [key, gains] : {std::pair<const char*, PidTriple*>{"tilt", &c.insertion_pid.tilt},
-                                         {"lateral", &c.insertion_pid.lateral},
-                                         {"depth", &c.insertion_pid.depth}}) {
+        for (const auto& [key, gains] :
+             {std::pair<const char*, PidTriple*>{"tilt", &c.insertion_pid.tilt},
+              {"lateral", &c.insertion_pid.lateral},
+              {"depth", &c.insertion_pid.depth}}) {
             if (const Json* g = p.object(key)) {
                 ObjectReader k(*g, std::string("insertion_pid.") + key, source_name);
                 gains->kp = k.number("kp", gains->kp, 0.0, 1e4);
@@ -275,8 +277,8 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
     }
     if (const Json* j = r.object("duty_cycle")) {
         ObjectReader d(*j, "duty_cycle", source_name);
-        c.duty_cycle.omega_ref_deg_s = d.number("omega_ref_deg_s", c.duty_cycle.omega_ref_deg_s,
-                                                0.0, 3600.0, true);
+        c.duty_cycle.omega_ref_deg_s =
+            d.number("omega_ref_deg_s", c.duty_cycle.omega_ref_deg_s, 0.0, 3600.0, true);
         c.duty_cycle.delta_s_mm = d.number("delta_s_mm", c.duty_cycle.delta_s_mm, 0.0, 20.0, true);
         d.finish();
     }
@@ -300,9 +302,10 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
     }
     r.finish();
     if (c.duty_cycle.omega_ref_deg_s > c.limits.max_spin_deg_s) {
-        r.fail("duty_cycle.omega_ref_deg_s",
-               "expected at most limits.max_spin_deg_s (" + std::to_string(c.limits.max_spin_deg_s) +
-                   "), got " + std::to_string(c.duty_cycle.omega_ref_deg_s));
+        r.fail("duty_cycle.omega_ref_deg_s", "expected at most limits.max_spin_deg_s (" +
+                                                 std::to_string(c.limits.max_spin_deg_s) +
+                                                 "), got " +
+                                                 std::to_string(c.duty_cycle.omega_ref_deg_s));
     }
     return c;
 }
@@ -320,15 +323,16 @@ RigConfig loadRigConfigFile(const std::string& path) {
 std::string writeRigConfig(const RigConfig& c) {
     nlohmann::ordered_json j;
     j["format"] = kRigConfigFormat;
-    j["camera"] = {{"source", kCameraSources[static_cast<std::size_t>(c.camera.source)]},
-                   {"device", c.camera.device},
-                   {"video_file", c.camera.video_file},
-                   {"width", c.camera.width},
-                   {"height", c.camera.height},
-                   {"fps", c.camera.fps},
-                   {"calibration_file", c.camera.calibration_file},
-                   {"tip_tracking", kTrackings[static_cast<std::size_t>(c.camera.tip_tracking)]},
-                   {"stall_policy", kStallPolicies[static_cast<std::size_t>(c.camera.stall_policy)]}};
+    j["camera"] = {
+        {"source", kCameraSources[static_cast<std::size_t>(c.camera.source)]},
+        {"device", c.camera.device},
+        {"video_file", c.camera.video_file},
+        {"width", c.camera.width},
+        {"height", c.camera.height},
+        {"fps", c.camera.fps},
+        {"calibration_file", c.camera.calibration_file},
+        {"tip_tracking", kTrackings[static_cast<std::size_t>(c.camera.tip_tracking)]},
+        {"stall_policy", kStallPolicies[static_cast<std::size_t>(c.camera.stall_policy)]}};
     j["robot"] = {{"backend", kBackends[static_cast<std::size_t>(c.robot.backend)]},
                   {"controller_address", c.robot.controller_address},
                   {"controller_token_file", c.robot.controller_token_file},
@@ -353,8 +357,14 @@ std::string writeRigConfig(const RigConfig& c) {
     return j.dump(2) + "\n";
 }
 
-const char* toString(CameraSource source) { return kCameraSources[static_cast<std::size_t>(source)]; }
-const char* toString(TipTracking tracking) { return kTrackings[static_cast<std::size_t>(tracking)]; }
-const char* toString(RobotBackend backend) { return kBackends[static_cast<std::size_t>(backend)]; }
+const char* toString(CameraSource source) {
+    return kCameraSources[static_cast<std::size_t>(source)];
+}
+const char* toString(TipTracking tracking) {
+    return kTrackings[static_cast<std::size_t>(tracking)];
+}
+const char* toString(RobotBackend backend) {
+    return kBackends[static_cast<std::size_t>(backend)];
+}
 
 }  // namespace needlesteer::console

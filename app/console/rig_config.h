@@ -75,8 +75,8 @@ struct ControlLoopSettings {
 
 struct RigLimits {
     double max_insertion_speed_mm_s = 5.0;
-    double max_spin_deg_s = 600.0;  // joint 6's speed limit
-    double max_depth_mm = 250.0;    // hard cap above any scenario's max_depth_mm
+    double max_spin_deg_s = 600.0;     // joint 6's speed limit
+    double max_depth_mm = 250.0;       // hard cap above any scenario's max_depth_mm
     double following_error_deg = 0.3;  // joints 1-5; joint 6 spins behind its servo lag
 };
 
@@ -98,12 +98,12 @@ struct RigConfig {
 
 // "<source>: <key path>: <what was expected, got what>".
 class RigConfigError : public std::runtime_error {
-public:
+  public:
     RigConfigError(const std::string& source, const std::string& key_path,
                    const std::string& detail);
     const std::string& keyPath() const { return key_path_; }
 
-private:
+  private:
     std::string key_path_;
 };
 

@@ -15,7 +15,7 @@ namespace needlesteer::console {
 // remote controller. Called from the GUI thread only; implementations talk to their control
 // thread through lock-free channels, so no call here waits on the control loop.
 class RigSession {
-public:
+  public:
     virtual ~RigSession() = default;
 
     virtual std::string description() const = 0;

@@ -4,14 +4,22 @@ namespace needlesteer::console {
 
 const char* toString(RunPhase phase) {
     switch (phase) {
-        case RunPhase::Editing: return "Editing";
-        case RunPhase::Planning: return "Planning";
-        case RunPhase::Planned: return "Planned";
-        case RunPhase::Inserting: return "Inserting";
-        case RunPhase::Paused: return "Paused";
-        case RunPhase::Stopped: return "Stopped";
-        case RunPhase::Faulted: return "Faulted";
-        case RunPhase::Done: return "Done";
+        case RunPhase::Editing:
+            return "Editing";
+        case RunPhase::Planning:
+            return "Planning";
+        case RunPhase::Planned:
+            return "Planned";
+        case RunPhase::Inserting:
+            return "Inserting";
+        case RunPhase::Paused:
+            return "Paused";
+        case RunPhase::Stopped:
+            return "Stopped";
+        case RunPhase::Faulted:
+            return "Faulted";
+        case RunPhase::Done:
+            return "Done";
     }
     return "?";
 }
@@ -20,10 +28,14 @@ bool RunState::can(RunAction action) const {
     switch (action) {
         case RunAction::Plan:
             return phase_ == RunPhase::Editing || phase_ == RunPhase::Planned;
-        case RunAction::Start: return phase_ == RunPhase::Planned;
-        case RunAction::Pause: return phase_ == RunPhase::Inserting;
-        case RunAction::Resume: return phase_ == RunPhase::Paused || phase_ == RunPhase::Stopped;
-        case RunAction::Stop: return true;  // always available, whatever the state
+        case RunAction::Start:
+            return phase_ == RunPhase::Planned;
+        case RunAction::Pause:
+            return phase_ == RunPhase::Inserting;
+        case RunAction::Resume:
+            return phase_ == RunPhase::Paused || phase_ == RunPhase::Stopped;
+        case RunAction::Stop:
+            return true;  // always available, whatever the state
         case RunAction::Reset:
             return phase_ != RunPhase::Inserting && phase_ != RunPhase::Planning &&
                    phase_ != RunPhase::Editing;

@@ -20,25 +20,25 @@ enum class RunAction { Plan, Start, Pause, Resume, Stop, Reset };
 const char* toString(RunPhase phase);
 
 class RunState {
-public:
+  public:
     RunPhase phase() const { return phase_; }
     bool can(RunAction action) const;
     // True while the needle may be in the tissue: the entry point must not move then.
     bool insertionUnderway() const;
 
     // Transitions; each returns false and changes nothing when not allowed now.
-    bool requestPlan();                 // Editing, Planned -> Planning
-    bool planFinished(bool valid);      // Planning -> Planned or Editing
-    bool scenarioEdited();              // Planned -> Editing (the plan is stale)
-    bool start();                       // Planned -> Inserting
-    bool pause();                       // Inserting -> Paused
-    bool resume();                      // Paused, Stopped -> Inserting
-    bool stop();                        // Inserting, Paused -> Stopped (Stop is always safe)
-    bool fault();                       // any moving or held state -> Faulted
-    bool finished();                    // Inserting -> Done
-    bool reset();                       // anything but Inserting -> Editing
+    bool requestPlan();             // Editing, Planned -> Planning
+    bool planFinished(bool valid);  // Planning -> Planned or Editing
+    bool scenarioEdited();          // Planned -> Editing (the plan is stale)
+    bool start();                   // Planned -> Inserting
+    bool pause();                   // Inserting -> Paused
+    bool resume();                  // Paused, Stopped -> Inserting
+    bool stop();                    // Inserting, Paused -> Stopped (Stop is always safe)
+    bool fault();                   // any moving or held state -> Faulted
+    bool finished();                // Inserting -> Done
+    bool reset();                   // anything but Inserting -> Editing
 
-private:
+  private:
     RunPhase phase_ = RunPhase::Editing;
 };
 

@@ -48,8 +48,8 @@ void ScreenshotRun::poll() {
 void ScreenshotRun::finish(int code, const QString& message) {
     timer_.stop();
     exit_code_ = code;
-    (code == 0 ? std::cout : std::cerr) << "needlesteer --screenshot: " << message.toStdString()
-                                        << "\n";
+    (code == 0 ? std::cout : std::cerr)
+        << "needlesteer --screenshot: " << message.toStdString() << "\n";
     QApplication::exit(code);
 }
 

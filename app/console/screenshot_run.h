@@ -15,13 +15,13 @@ class MainWindow;
 // console as it is. Gives up with a message after `timeout_s`.
 class ScreenshotRun : public QObject {
     Q_OBJECT
-public:
+  public:
     ScreenshotRun(MainWindow& window, QString file, double depth_mm, double timeout_s = 300.0);
 
     // The process exit code once the application has quit: 0 when the picture was saved.
     int exitCode() const { return exit_code_; }
 
-private:
+  private:
     void poll();
     void finish(int code, const QString& message);
 

@@ -63,12 +63,14 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     tracking_->addItems({tr("Manual (operator clicks)"), tr("Automatic tip tracking")});
     stall_policy_ = new QComboBox(camera);
     stall_policy_->addItems({tr("Pause the insertion"), tr("Continue on the model")});
-    stall_policy_->setToolTip(tr("What happens when the camera sends no frame for 1 s during an "
-                                 "insertion"));
+    stall_policy_->setToolTip(
+        tr("What happens when the camera sends no frame for 1 s during an "
+           "insertion"));
     cf->addRow(tr("Source"), camera_source_);
     cf->addRow(tr("Device"), camera_device_);
     cf->addRow(tr("Video file"), camera_video_);
-    cf->addRow(tr("Resolution"), row(camera, {camera_width_, new QLabel(QStringLiteral("×")), camera_height_}));
+    cf->addRow(tr("Resolution"),
+               row(camera, {camera_width_, new QLabel(QStringLiteral("×")), camera_height_}));
     cf->addRow(tr("Frame rate"), camera_fps_);
     cf->addRow(tr("Calibration file"), camera_calibration_);
     cf->addRow(tr("Tip feedback"), tracking_);
@@ -78,20 +80,23 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     auto* robot = new QWidget(tabs);
     auto* rf = new QFormLayout(robot);
     backend_ = new QComboBox(robot);
-    backend_->addItems({tr("Simulated rig (in this process)"), tr("Remote controller (needlesteer-controller)")});
+    backend_->addItems(
+        {tr("Simulated rig (in this process)"), tr("Remote controller (needlesteer-controller)")});
     address_ = new QLineEdit(robot);
     address_->setPlaceholderText(QStringLiteral("host:port"));
     rf->addRow(tr("Backend"), backend_);
     rf->addRow(tr("Controller address"), address_);
     token_file_ = new QLineEdit(robot);
     token_file_->setPlaceholderText(tr("none (a controller on this computer)"));
-    token_file_->setToolTip(tr("The link's shared secret (owner-only file, 16 characters or more): "
-                               "needed when the controller listens on the network"));
+    token_file_->setToolTip(
+        tr("The link's shared secret (owner-only file, 16 characters or more): "
+           "needed when the controller listens on the network"));
     rf->addRow(tr("Controller token file"), token_file_);
     slicer_listen_ = new QLineEdit(robot);
     slicer_listen_->setPlaceholderText(tr("off (e.g. 127.0.0.1:18945)"));
-    slicer_listen_->setToolTip(tr("Serve the tip, target and camera frame to 3D Slicer's "
-                                  "OpenIGTLinkIF here (docs/slicer.md)"));
+    slicer_listen_->setToolTip(
+        tr("Serve the tip, target and camera frame to 3D Slicer's "
+           "OpenIGTLinkIF here (docs/slicer.md)"));
     rf->addRow(tr("3D Slicer server"), slicer_listen_);
     sim_speed_ = spin(robot, 1, 100, 1, tr(" × real time"));
     sim_speed_->setToolTip(tr("Simulated rig only: 1 is real time on the real-time loop"));
@@ -158,7 +163,8 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     error_->setWordWrap(true);
     error_->setStyleSheet(QStringLiteral("color:#ff6e6e;"));
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
-    QPushButton* save = buttons->addButton(tr("Apply and save to file…"), QDialogButtonBox::ActionRole);
+    QPushButton* save =
+        buttons->addButton(tr("Apply and save to file…"), QDialogButtonBox::ActionRole);
     connect(buttons, &QDialogButtonBox::accepted, this, [this] {
         if (applyTo(QString())) {
             accept();
@@ -167,7 +173,8 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     connect(buttons, &QDialogButtonBox::rejected, this, &QDialog::reject);
     connect(save, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(
-            this, tr("Save rig configuration"), config_path_.isEmpty() ? QStringLiteral("rig.json") : config_path_,
+            this, tr("Save rig configuration"),
+            config_path_.isEmpty() ? QStringLiteral("rig.json") : config_path_,
             tr("Rig configuration (*.json)"));
         if (!path.isEmpty() && applyTo(path)) {
             accept();
@@ -200,7 +207,8 @@ void SettingsDialog::load(const RigConfig& c) {
         tool_translation_[i]->setValue(c.needle_holder.translation_mm[i]);
         tool_rotation_[i]->setValue(c.needle_holder.rotation_deg[i]);
     }
-    const PidTriple* sets[3] = {&c.insertion_pid.tilt, &c.insertion_pid.lateral, &c.insertion_pid.depth};
+    const PidTriple* sets[3] = {&c.insertion_pid.tilt, &c.insertion_pid.lateral,
+                                &c.insertion_pid.depth};
     for (std::size_t r = 0; r < 3; ++r) {
         pid_[r][0]->setValue(sets[r]->kp);
         pid_[r][1]->setValue(sets[r]->ki);
@@ -264,7 +272,9 @@ bool SettingsDialog::validate(RigConfig& out, QString& error) const {
     }
 }
 
-QString SettingsDialog::errorText() const { return error_->text(); }
+QString SettingsDialog::errorText() const {
+    return error_->text();
+}
 
 bool SettingsDialog::applyTo(const QString& path) {
     RigConfig config;

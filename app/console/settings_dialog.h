@@ -20,7 +20,7 @@ namespace needlesteer::console {
 class SettingsDialog : public QDialog {
     Q_OBJECT
 
-public:
+  public:
     SettingsDialog(const RigConfig& config, const QString& config_path, QWidget* parent = nullptr);
 
     // The edited configuration, validated; nullopt (and the error shown) when invalid.
@@ -29,10 +29,10 @@ public:
     // Applies and, when `path` is not empty, saves to it. False when invalid.
     bool applyTo(const QString& path);
 
-signals:
+  signals:
     void applied(const needlesteer::console::RigConfig& config, const QString& saved_path);
 
-private:
+  private:
     RigConfig edited() const;
     void load(const RigConfig& config);
 

@@ -22,18 +22,22 @@ SimulatedRigOptions rigOptions(const RigConfig& config) {
             "needle_holder.translation_mm to [0, 0, z] and rotation_deg to [0, 0, 0]");
     }
     if (!(tool.translation_mm[2] > 0.0)) {
-        throw std::runtime_error("needle_holder.translation_mm[2] must be above 0 mm for the simulated rig");
+        throw std::runtime_error(
+            "needle_holder.translation_mm[2] must be above 0 mm for the simulated rig");
     }
     SimulatedRigOptions options;
     options.tool_length_m = tool.translation_mm[2] * 1e-3;
     return options;
 }
 
-PidGains gains(const PidTriple& g) { return PidGains{g.kp, g.ki, g.kd}; }
+PidGains gains(const PidTriple& g) {
+    return PidGains{g.kp, g.ki, g.kd};
+}
 
 // The steering configuration: the scenario's (through the rig) with the rig configuration's
 // duty cycling, gains and limits on top.
-SteeringConfig steeringConfig(const SimulatedRig& rig, const Scenario& scenario, const RigConfig& config) {
+SteeringConfig steeringConfig(const SimulatedRig& rig, const Scenario& scenario,
+                              const RigConfig& config) {
     SteeringConfig c = rig.steeringConfig();
     c.duty_cycle.omega_ref_rad_s = degToRad(config.duty_cycle.omega_ref_deg_s);
     c.duty_cycle.delta_s_mm = config.duty_cycle.delta_s_mm;
@@ -50,7 +54,8 @@ SteeringConfig steeringConfig(const SimulatedRig& rig, const Scenario& scenario,
     if (nu_max > config.limits.max_insertion_speed_mm_s) {
         std::ostringstream m;
         m << "delta_s / T_rot = " << nu_max << " mm/s is above limits.max_insertion_speed_mm_s ("
-          << config.limits.max_insertion_speed_mm_s << "); lower duty_cycle.delta_s_mm or omega_ref_deg_s";
+          << config.limits.max_insertion_speed_mm_s
+          << "); lower duty_cycle.delta_s_mm or omega_ref_deg_s";
         throw std::runtime_error(m.str());
     }
     return c;
@@ -171,7 +176,8 @@ void SimulatedRigSession::runSimulatedTime() {
         const double wall = std::chrono::duration<double>(Clock::now() - started).count();
         const auto due = static_cast<std::uint64_t>(wall * rate_hz_ * speed_);
         // At most 50 ms of simulated time per batch, so Stop is seen promptly.
-        for (int batch = 0; done < due && batch < 50 && !stop_thread_.load(std::memory_order_relaxed);
+        for (int batch = 0;
+             done < due && batch < 50 && !stop_thread_.load(std::memory_order_relaxed);
              ++batch, ++done) {
             timing.index = done;
             timing.t_s = static_cast<double>(done) * dt;
@@ -203,7 +209,8 @@ std::size_t SimulatedRigSession::drainTelemetry(std::vector<TelemetrySample>& ou
 
 std::string SimulatedRigSession::faultDescription(std::uint32_t fault_flags) const {
     const std::string text = faultNames(fault_flags);
-    return text.empty() ? std::string("unknown fault") : "The control loop stopped the motion: " + text + ".";
+    return text.empty() ? std::string("unknown fault")
+                        : "The control loop stopped the motion: " + text + ".";
 }
 
 std::optional<Configuration> SimulatedRigSession::observedTip() const {
@@ -215,18 +222,21 @@ std::optional<Configuration> SimulatedRigSession::observedTip() const {
 
 ProcedureController::RigFactory simulatedRigFactory(std::shared_ptr<const RigConfig> config,
                                                     std::shared_ptr<SimulatedWorldHub> hub) {
-    return [config, hub](const Scenario& scenario, std::string& error) -> std::unique_ptr<RigSession> {
-        if (!scenario.simulation) {
-            error = "the scenario has no \"simulation\" block, so the simulated rig has no tissue to insert into";
-            return nullptr;
-        }
-        try {
-            return std::make_unique<SimulatedRigSession>(scenario, *config, hub->renew());
-        } catch (const std::exception& e) {
-            error = e.what();
-            return nullptr;
-        }
-    };
+    return
+        [config, hub](const Scenario& scenario, std::string& error) -> std::unique_ptr<RigSession> {
+            if (!scenario.simulation) {
+                error =
+                    "the scenario has no \"simulation\" block, so the simulated rig has no tissue "
+                    "to insert into";
+                return nullptr;
+            }
+            try {
+                return std::make_unique<SimulatedRigSession>(scenario, *config, hub->renew());
+            } catch (const std::exception& e) {
+                error = e.what();
+                return nullptr;
+            }
+        };
 }
 
 }  // namespace needlesteer::console

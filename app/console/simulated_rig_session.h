@@ -23,7 +23,7 @@ namespace needlesteer::console {
 // `speed` times the wall clock. Either way the GUI talks to it only through lock-free
 // channels: the schedule (latest value), commands (SPSC), telemetry (SPSC).
 class SimulatedRigSession : public RigSession {
-public:
+  public:
     // Throws std::runtime_error with what is wrong (e.g. the entry is out of the arm's reach,
     // or a needle holder transform the simulated rig cannot represent).
     SimulatedRigSession(const Scenario& scenario, const RigConfig& config,
@@ -48,14 +48,14 @@ public:
     std::size_t telemetryDropped() const { return channels_->telemetry.dropped(); }
     double simulationSpeed() const { return speed_; }
 
-private:
+  private:
     // The loop's task: one steering cycle, then the truth the camera sees is published.
     class Task : public RealtimeTask {
-    public:
+      public:
         explicit Task(SimulatedRigSession& session) : session_(session) {}
         void cycle(const CycleTiming& timing) noexcept override;
 
-    private:
+      private:
         SimulatedRigSession& session_;
     };
     void afterCycle() noexcept;

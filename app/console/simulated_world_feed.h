@@ -62,7 +62,7 @@ struct SimulatedWorldFeed {
 // session gets a fresh feed (an SPSC channel cannot be reset under its consumer). The mutex
 // is shared by the GUI and the camera thread only, never by the control thread.
 class SimulatedWorldHub {
-public:
+  public:
     std::shared_ptr<SimulatedWorldFeed> current() const {
         std::lock_guard<std::mutex> lock(mutex_);
         return feed_;
@@ -74,7 +74,7 @@ public:
         return feed;
     }
 
-private:
+  private:
     mutable std::mutex mutex_;
     std::shared_ptr<SimulatedWorldFeed> feed_;
 };

@@ -31,7 +31,9 @@ void TelemetryDigest::add(const TelemetrySample& sample) {
     }
 }
 
-void TelemetryDigest::reset() { *this = TelemetryDigest{}; }
+void TelemetryDigest::reset() {
+    *this = TelemetryDigest{};
+}
 
 TelemetryLoopStats TelemetryDigest::loopStatistics() const {
     TelemetryLoopStats stats;

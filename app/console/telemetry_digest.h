@@ -26,7 +26,7 @@ struct TelemetryLoopStats {
 // cycle). Bounded memory whatever the run's length, except the trace, which grows with the
 // insertion depth (a few hundred points per insertion).
 class TelemetryDigest {
-public:
+  public:
     static constexpr int kWindow = 1024;
     static constexpr double kTraceStepMm = 0.25;
 
@@ -38,7 +38,7 @@ public:
     const std::vector<Eigen::Vector2d>& modelTrace() const { return trace_; }
     std::uint64_t sampleCount() const { return count_; }
 
-private:
+  private:
     std::optional<TelemetrySample> latest_;
     std::array<double, kWindow> t_{};
     std::array<double, kWindow> latency_{};

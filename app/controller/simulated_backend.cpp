@@ -1,9 +1,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
 #include <thread>
-#include <cstdlib>
 
 #include "app/controller/controller_backend.h"
 #include "core/common/angles.h"
@@ -89,8 +89,10 @@ class SimulatedBackend : public ControllerBackend {
     SimulatedBackend(Scenario scenario, const ControllerOptions& options, EventLog& log)
         : scenario_(std::move(scenario)), log_(log) {
         loop_options_.rate_hz = options.rate_hz;
-        if (std::getenv("NS_NO_LOCK")) loop_options_.lock_memory = false;
-        if (std::getenv("NS_NO_FIFO")) loop_options_.realtime_priority = false;
+        if (std::getenv("NS_NO_LOCK"))
+            loop_options_.lock_memory = false;
+        if (std::getenv("NS_NO_FIFO"))
+            loop_options_.realtime_priority = false;
         loop_options_.warn = [this](const std::string& w) { log_.write("control loop: " + w); };
         limits_.max_depth_mm = scenario_.needle.max_depth_mm;
         latest_.direction = 1;
@@ -195,7 +197,8 @@ class SimulatedBackend : public ControllerBackend {
         for (int i = 0; i < kArmJoints; ++i) {
             q(i) = latest_.joint_measured[static_cast<std::size_t>(i)];
         }
-        if (std::getenv("NS_NO_FK")) return std::nullopt;
+        if (std::getenv("NS_NO_FK"))
+            return std::nullopt;
         return run_->rig.arm().fkm(q).toTransform().matrix();
     }
 
@@ -206,7 +209,8 @@ class SimulatedBackend : public ControllerBackend {
         holdMotion();
         std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a few held cycles
         run_->runner.stop();
-        if (!std::getenv("NS_NO_DEACT")) run_->robot.deactivate();
+        if (!std::getenv("NS_NO_DEACT"))
+            run_->robot.deactivate();
         run_.reset();
     }
 

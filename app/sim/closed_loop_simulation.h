@@ -28,12 +28,12 @@ struct SimulationOptions {
     std::uint64_t seed = 1;  // the simulation's random draws (tissue, clicks, camera noise)
     double control_rate_hz = 1000.0;
     double camera_fps = 30.0;
-    bool realtime = false;         // pace the loop to the wall clock
+    bool realtime = false;  // pace the loop to the wall clock
     // A hard stop, reported, should the insertion never end. Generous: at small duty cycles
     // (3) makes the insertion slow (nu = delta_s DC / T_rot), an hour for a 120 mm arc near
     // kappa_max.
     double max_sim_time_s = 4 * 3600;
-    bool keep_traces = false;      // fill the per-millimetre traces of the result
+    bool keep_traces = false;  // fill the per-millimetre traces of the result
     // While no path from the tip is found and the last plan, followed from the believed tip,
     // would reach an obstacle or the border within 3 mm: replan once more, then stop the
     // insertion ("stopped: no collision-free path from the tip"), as the console does
@@ -73,13 +73,13 @@ struct SimulationTracePoint {
 struct SimulationResult {
     FeedbackMode feedback = FeedbackMode::None;
     std::uint64_t seed = 0;
-    bool planned = false;          // a first plan was found
-    std::string end_reason;        // plan_complete, max_depth, left_workspace, fault: ..., ...
-    double final_error_mm = 0.0;   // true tip to target at the end
-    bool reached = false;          // within the target radius
-    int updates = 0;               // tip feedbacks given to the replanner
-    int replans = 0;               // replanner results that changed the plan
-    long frames = 0;               // camera frames rendered and tracked (tracking)
+    bool planned = false;         // a first plan was found
+    std::string end_reason;       // plan_complete, max_depth, left_workspace, fault: ..., ...
+    double final_error_mm = 0.0;  // true tip to target at the end
+    bool reached = false;         // within the target radius
+    int updates = 0;              // tip feedbacks given to the replanner
+    int replans = 0;              // replanner results that changed the plan
+    long frames = 0;              // camera frames rendered and tracked (tracking)
     // Tracking: the last fitted ratio of achieved to identified curvature the plans used
     // (1 when none was fitted); see core/needle/curvature_ratio_estimator.h.
     double curvature_ratio = 1.0;
@@ -98,7 +98,7 @@ struct SimulationResult {
     int stop_cycles = 0;
     double hold_joint_motion_deg = 0.0;
     double hold_depth_change_mm = 0.0;
-    std::vector<SimulationTracePoint> trace;         // with keep_traces
+    std::vector<SimulationTracePoint> trace;          // with keep_traces
     std::vector<std::vector<Eigen::Vector2d>> plans;  // every plan in force, sampled (traces)
 };
 

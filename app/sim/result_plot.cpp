@@ -43,9 +43,12 @@ void drawObstacle(QPainter& painter, const PlaneMap& map, const Obstacle& o) {
 
 QColor modeColor(FeedbackMode mode) {
     switch (mode) {
-        case FeedbackMode::None: return QColor(200, 60, 50);
-        case FeedbackMode::Operator: return QColor(220, 140, 20);
-        case FeedbackMode::Tracking: return QColor(30, 120, 200);
+        case FeedbackMode::None:
+            return QColor(200, 60, 50);
+        case FeedbackMode::Operator:
+            return QColor(220, 140, 20);
+        case FeedbackMode::Tracking:
+            return QColor(30, 120, 200);
     }
     return Qt::black;
 }
@@ -208,10 +211,9 @@ bool plotRuns(const Scenario& scenario, FeedbackMode mode,
         font.setPixelSize(13);
         painter.setFont(font);
         painter.setPen(QColor(20, 20, 20));
-        painter.drawText(QPointF(kMargin, 24),
-                         QString("%1 -- feedback: %2 (simulation)")
-                             .arg(QString::fromStdString(scenario.name))
-                             .arg(toString(mode)));
+        painter.drawText(QPointF(kMargin, 24), QString("%1 -- feedback: %2 (simulation)")
+                                                   .arg(QString::fromStdString(scenario.name))
+                                                   .arg(toString(mode)));
         const QRectF plane(kMargin, 40, 520, kHeight - 100);
         drawPlane(painter, plane, scenario, mode, runs);
         const QRectF plot(kWidth / 2.0 + 60, 40, kWidth / 2.0 - 60 - kMargin, kHeight - 110);

@@ -15,7 +15,7 @@ struct OperatorPolicy {
     double deviation_threshold_mm = 1.5;
     double min_depth_between_mm = 10.0;
     int max_corrections = 5;
-    double click_noise_mm = 0.5;        // standard deviation of the clicked position, per axis
+    double click_noise_mm = 0.5;         // standard deviation of the clicked position, per axis
     double click_angle_noise_deg = 3.0;  // standard deviation of the dragged orientation
 };
 
@@ -24,7 +24,7 @@ struct OperatorPolicy {
 // state, and it answers with a click carrying the scenario's click noise — the only thing
 // the planner ever learns from it.
 class SimulatedOperator {
-public:
+  public:
     SimulatedOperator(const OperatorPolicy& policy, std::uint64_t seed);
 
     // `seen`: the tip as the image shows it; `expected`: the plan's tip at the current
@@ -35,7 +35,7 @@ public:
 
     int corrections() const { return corrections_; }
 
-private:
+  private:
     OperatorPolicy policy_;
     std::mt19937_64 rng_;
     std::normal_distribution<double> unit_{0.0, 1.0};

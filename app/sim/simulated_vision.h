@@ -29,7 +29,7 @@ namespace needlesteer::sim {
 // homography), and the tip tracker finds the tip in them. Only the image crosses from the
 // truth to the tracker.
 class SimulatedVision {
-public:
+  public:
     // Calibrates the camera from a rendered chessboard view; throws std::runtime_error with
     // the reason when the calibration is refused.
     SimulatedVision(const Scenario& scenario, const SimulationOptions& options);
@@ -50,7 +50,7 @@ public:
     const cv::Mat& lastRectified() const { return rectified_; }
     double pixelsPerMm() const { return px_per_mm_; }
 
-private:
+  private:
     std::unique_ptr<camera::SimulatedCamera> camera_;
     std::unique_ptr<camera::PhantomScene> scene_;
     std::unique_ptr<vision::Rectifier> rectifier_;

@@ -181,9 +181,10 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
             r.outcome = ReplanOutcome::closest_approach;
             r.reaches_target = false;
             r.reason = PlanFailure::none;
-            r.message = "the target is out of the needle's reach from the tip; steering to the "
-                        "closest approach, " +
-                        formatMm(miss) + " mm from the target centre";
+            r.message =
+                "the target is out of the needle's reach from the tip; steering to the "
+                "closest approach, " +
+                formatMm(miss) + " mm from the target centre";
             r.plan = Plan{};
             r.plan.id = next_id_++;
             r.plan.start = problem.start;
@@ -215,9 +216,9 @@ ReplanResult AdaptiveReplanner::replanWithSlack(const PlanningProblem& problem,
                  : std::vector<Eigen::Vector2d>{};
     if (clearance_slack_mm_ > 0.0) {
         for (const double fraction : {1.0, 0.5}) {
-            ReplanResult r = fromRrt(problem, termination,
-                                     margin_mm + fraction * clearance_slack_mm_,
-                                     ReplanOutcome::replanned, cache);
+            ReplanResult r =
+                fromRrt(problem, termination, margin_mm + fraction * clearance_slack_mm_,
+                        ReplanOutcome::replanned, cache);
             if (r.outcome == ReplanOutcome::replanned) {
                 return r;
             }

@@ -6,10 +6,10 @@
 #include <vector>
 
 #include "core/planning/arc_rrt_planner.h"
-#include "core/planning/validity_checker.h"
 #include "core/planning/plan.h"
 #include "core/planning/planning_problem.h"
 #include "core/planning/termination_condition.h"
+#include "core/planning/validity_checker.h"
 
 // The adaptive replanning of section IV-A. Every time the tip configuration is updated (an
 // operator click or the tracker), or the workspace or target changes, it first tries to
@@ -30,11 +30,11 @@
 namespace needlesteer {
 
 enum class ReplanOutcome {
-    planned,        // first plan (no plan was in force)
-    adjusted,       // remaining arcs re-fitted to the new tip / target / workspace
-    replanned,      // a new Arc-RRT plan from the tip
+    planned,           // first plan (no plan was in force)
+    adjusted,          // remaining arcs re-fitted to the new tip / target / workspace
+    replanned,         // a new Arc-RRT plan from the tip
     closest_approach,  // the target is out of reach: one arc as close to it as the needle gets
-    kept_previous,  // nothing valid found: the previous plan stays, reaches_target = false
+    kept_previous,     // nothing valid found: the previous plan stays, reaches_target = false
 };
 const char* toString(ReplanOutcome outcome);
 

@@ -16,7 +16,7 @@ using nlohmann::json;
 
 // Strict reader: every error names the file and the key path and says what was expected.
 class Reader {
-public:
+  public:
     explicit Reader(std::string source) : source_(std::move(source)) {}
 
     [[noreturn]] void fail(const std::string& key, const std::string& expected) const {
@@ -69,7 +69,8 @@ public:
         return v;
     }
 
-    int integer(const json& parent, const std::string& path, const std::string& key, int min) const {
+    int integer(const json& parent, const std::string& path, const std::string& key,
+                int min) const {
         const json& v = member(parent, path, key);
         if (!v.is_number_integer() || v.get<long long>() < min || v.get<long long>() > 1000000) {
             fail(join(path, key), "a whole number of at least " + std::to_string(min));
@@ -85,7 +86,8 @@ public:
         return v.get<std::string>();
     }
 
-    Eigen::Vector2d pair(const json& parent, const std::string& path, const std::string& key) const {
+    Eigen::Vector2d pair(const json& parent, const std::string& path,
+                         const std::string& key) const {
         const json& v = member(parent, path, key);
         if (!v.is_array() || v.size() != 2 || !v[0].is_number() || !v[1].is_number() ||
             !std::isfinite(v[0].get<double>()) || !std::isfinite(v[1].get<double>())) {
@@ -98,7 +100,7 @@ public:
         return path.empty() ? key : path + "." + key;
     }
 
-private:
+  private:
     std::string source_;
 };
 
@@ -111,9 +113,8 @@ CameraCalibration parseCalibration(const std::string& text, const std::string& s
     } catch (const json::exception& e) {
         // parse_error for broken syntax, out_of_range for a number no double holds (1e999):
         // both are a bad file, never a crash (found by fuzz/calibration_fuzz.cpp).
-        throw CalibrationFileError(source_name +
-                                   ": not valid JSON (corrupt or truncated calibration file): " +
-                                   e.what());
+        throw CalibrationFileError(
+            source_name + ": not valid JSON (corrupt or truncated calibration file): " + e.what());
     }
     const Reader r(source_name);
     if (!doc.is_object()) {
@@ -181,8 +182,8 @@ CameraCalibration parseCalibration(const std::string& text, const std::string& s
     if (!(c.rectified_size_mm.x() > 0.0) || !(c.rectified_size_mm.y() > 0.0)) {
         r.fail("rectified.size_mm", "two positive sizes in mm");
     }
-    const double pixels = c.rectified_size_mm.x() * c.rectified_size_mm.y() * c.px_per_mm *
-                          c.px_per_mm;
+    const double pixels =
+        c.rectified_size_mm.x() * c.rectified_size_mm.y() * c.px_per_mm * c.px_per_mm;
     if (pixels > 1e8) {
         r.fail("rectified", "a rectified image of at most 10^8 pixels");
     }
@@ -217,7 +218,8 @@ std::string calibrationToJson(const CameraCalibration& c) {
     json doc = {
         {"format", kCalibrationFormat},
         {"date", c.date},
-        {"camera", {{"id", c.camera_id}, {"image_size", {c.image_size.width, c.image_size.height}}}},
+        {"camera",
+         {{"id", c.camera_id}, {"image_size", {c.image_size.width, c.image_size.height}}}},
         {"board",
          {{"cols", c.board.cols},
           {"rows", c.board.rows},

@@ -11,7 +11,7 @@
 namespace needlesteer::vision {
 
 class CalibrationFileError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 

@@ -8,8 +8,8 @@ std::string imageSizeMismatch(const CameraCalibration& calibration, cv::Size fra
     if (calibration.image_size == frame_size) {
         return {};
     }
-    return "the calibration was made for " + std::to_string(calibration.image_size.width) +
-           "x" + std::to_string(calibration.image_size.height) + " images but the camera gives " +
+    return "the calibration was made for " + std::to_string(calibration.image_size.width) + "x" +
+           std::to_string(calibration.image_size.height) + " images but the camera gives " +
            std::to_string(frame_size.width) + "x" + std::to_string(frame_size.height) +
            "; calibrate again at this resolution";
 }

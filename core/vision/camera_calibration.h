@@ -25,17 +25,17 @@ struct IdentifiedCurvature {
 };
 
 struct CameraCalibration {
-    std::string camera_id;        // "sim", "/dev/video0", "0", a file path...
-    cv::Size image_size{0, 0};    // the camera image size it is valid for
+    std::string camera_id;      // "sim", "/dev/video0", "0", a file path...
+    cv::Size image_size{0, 0};  // the camera image size it is valid for
     ChessboardSpec board;
     Eigen::Vector2d board_origin_mm{0.0, 0.0};
     Eigen::Matrix3d image_to_plane = Eigen::Matrix3d::Identity();
     double resolution_mm_per_px = 0.0;
     double rms_error_mm = 0.0;
     int views_used = 0;
-    double px_per_mm = 1.0;                     // of the rectified image
+    double px_per_mm = 1.0;  // of the rectified image
     Eigen::Vector2d rectified_size_mm{0.0, 0.0};
-    std::string date;                           // ISO 8601, UTC
+    std::string date;  // ISO 8601, UTC
     std::optional<IdentifiedCurvature> curvature;
 
     PlaneRectification rectification() const {

@@ -49,8 +49,10 @@ std::vector<cv::Point2f> canonicalOrder(const std::vector<cv::Point2f>& found,
         const cv::Point2f origin = found[static_cast<std::size_t>(map(0, 0))];
         cv::Point2f along_row = found[static_cast<std::size_t>(map(cols - 1, 0))] - origin;
         cv::Point2f along_col = found[static_cast<std::size_t>(map(0, rows - 1))] - origin;
-        const double row_norm = std::max(1e-9, std::hypot(double{along_row.x}, double{along_row.y}));
-        const double col_norm = std::max(1e-9, std::hypot(double{along_col.x}, double{along_col.y}));
+        const double row_norm =
+            std::max(1e-9, std::hypot(double{along_row.x}, double{along_row.y}));
+        const double col_norm =
+            std::max(1e-9, std::hypot(double{along_col.x}, double{along_col.y}));
         // Cosines with +x and +y: both near 1 for the wanted order.
         const double score = along_row.x / row_norm + along_col.y / col_norm;
         if (score > best_score) {
@@ -80,7 +82,8 @@ double smallestCornerSpacing(const std::vector<cv::Point2f>& corners, const Ches
                 spacing = std::min(spacing, static_cast<double>(std::hypot(d.x, d.y)));
             }
             if (j + 1 < spec.rows) {
-                const cv::Point2f d = corners[static_cast<std::size_t>((j + 1) * spec.cols + i)] - p;
+                const cv::Point2f d =
+                    corners[static_cast<std::size_t>((j + 1) * spec.cols + i)] - p;
                 spacing = std::min(spacing, static_cast<double>(std::hypot(d.x, d.y)));
             }
         }
@@ -96,8 +99,8 @@ std::string validateChessboardSpec(const ChessboardSpec& spec) {
                std::to_string(spec.cols) + "x" + std::to_string(spec.rows);
     }
     if (spec.cols > 64 || spec.rows > 64) {
-        return "at most 64 inner corners per side are supported, got " +
-               std::to_string(spec.cols) + "x" + std::to_string(spec.rows);
+        return "at most 64 inner corners per side are supported, got " + std::to_string(spec.cols) +
+               "x" + std::to_string(spec.rows);
     }
     if (!(spec.square_mm > 0.0) || !std::isfinite(spec.square_mm)) {
         return "the square size must be a positive number of millimetres";
@@ -105,8 +108,7 @@ std::string validateChessboardSpec(const ChessboardSpec& spec) {
     return {};
 }
 
-ChessboardDetection detectChessboard(const cv::Mat& image, const ChessboardSpec& spec,
-                                     bool fast) {
+ChessboardDetection detectChessboard(const cv::Mat& image, const ChessboardSpec& spec, bool fast) {
     ChessboardDetection result;
     if (const std::string invalid = validateChessboardSpec(spec); !invalid.empty()) {
         result.reason = invalid;

@@ -58,10 +58,9 @@ std::string formatted(const char* format, double a, double b) {
 InsertionArcFit fitInsertionArc(const std::vector<Eigen::Vector2d>& points,
                                 const CurvatureFitOptions& options) {
     if (static_cast<int>(points.size()) < std::max(options.min_points, 3)) {
-        throw InvalidTrajectory(-1, "too few points: " + std::to_string(points.size()) +
-                                        " tip positions, at least " +
-                                        std::to_string(std::max(options.min_points, 3)) +
-                                        " are needed for an arc fit");
+        throw InvalidTrajectory(
+            -1, "too few points: " + std::to_string(points.size()) + " tip positions, at least " +
+                    std::to_string(std::max(options.min_points, 3)) + " are needed for an arc fit");
     }
     for (const Eigen::Vector2d& p : points) {
         if (!p.allFinite()) {
@@ -117,8 +116,9 @@ InsertionArcFit fitInsertionArc(const std::vector<Eigen::Vector2d>& points,
     const Eigen::Matrix3d normal = jacobian.transpose() * jacobian;
     const double sigma2 = residual.squaredNorm() / dof;
     const Eigen::FullPivLU<Eigen::Matrix3d> lu(normal);
-    fit.kappa_sigma_per_mm = lu.isInvertible() ? std::sqrt(std::max(0.0, sigma2 * lu.inverse()(2, 2)))
-                                               : std::numeric_limits<double>::infinity();
+    fit.kappa_sigma_per_mm = lu.isInvertible()
+                                 ? std::sqrt(std::max(0.0, sigma2 * lu.inverse()(2, 2)))
+                                 : std::numeric_limits<double>::infinity();
 
     // The fit's kappa is positive when the centre is on the side of n; in the scenario's
     // convention it is positive when the centre is to the left of the direction of travel.
@@ -131,8 +131,8 @@ InsertionArcFit fitInsertionArc(const std::vector<Eigen::Vector2d>& points,
         fit.flag = "the arc fit did not converge";
     } else if (fit.rms_residual_mm > options.max_rms_mm) {
         fit.poor = true;
-        fit.flag = formatted("rms residual %.3f mm above %.3f mm: not a single arc", fit.rms_residual_mm,
-                             options.max_rms_mm);
+        fit.flag = formatted("rms residual %.3f mm above %.3f mm: not a single arc",
+                             fit.rms_residual_mm, options.max_rms_mm);
     } else if (fit.kappa_sigma_per_mm > options.max_relative_sigma * std::abs(fit.kappa_per_mm)) {
         fit.poor = true;
         fit.flag = formatted("curvature too uncertain (+-%.2g 1/mm for %.2g 1/mm): insert deeper",
@@ -164,14 +164,17 @@ CurvatureIdentification identifyCurvature(
         for (const InsertionArcFit& f : out.insertions) {
             magnitudes.push_back(std::abs(f.kappa_per_mm));
         }
-        std::nth_element(magnitudes.begin(), magnitudes.begin() + magnitudes.size() / 2, magnitudes.end());
+        std::nth_element(magnitudes.begin(), magnitudes.begin() + magnitudes.size() / 2,
+                         magnitudes.end());
         const double median = magnitudes[magnitudes.size() / 2];
         for (InsertionArcFit& f : out.insertions) {
-            if (!f.poor && std::abs(std::abs(f.kappa_per_mm) - median) > options.outlier_fraction * median) {
+            if (!f.poor &&
+                std::abs(std::abs(f.kappa_per_mm) - median) > options.outlier_fraction * median) {
                 f.poor = true;
-                f.flag = formatted("curvature %.4g 1/mm differs from the median %.4g 1/mm of the "
-                                   "insertions",
-                                   std::abs(f.kappa_per_mm), median);
+                f.flag = formatted(
+                    "curvature %.4g 1/mm differs from the median %.4g 1/mm of the "
+                    "insertions",
+                    std::abs(f.kappa_per_mm), median);
             }
         }
     }

@@ -31,26 +31,26 @@ struct InsertionArcFit {
     double max_residual_mm = 0.0;
     int points = 0;
     bool poor = false;
-    std::string flag;                 // why it is poor
+    std::string flag;  // why it is poor
 };
 
 struct CurvatureIdentification {
-    bool valid = false;               // at least one good fit
-    std::string reason;               // why not valid
-    double kappa_max_per_mm = 0.0;    // mean |kappa| of the good fits
-    double std_per_mm = 0.0;          // their sample standard deviation (0 for one fit)
-    int used = 0;                     // good fits in the mean
+    bool valid = false;             // at least one good fit
+    std::string reason;             // why not valid
+    double kappa_max_per_mm = 0.0;  // mean |kappa| of the good fits
+    double std_per_mm = 0.0;        // their sample standard deviation (0 for one fit)
+    int used = 0;                   // good fits in the mean
     std::vector<InsertionArcFit> insertions;
 };
 
 // A trajectory no arc can be fitted to (too few points, not finite, all one point).
 class InvalidTrajectory : public std::invalid_argument {
-public:
+  public:
     InvalidTrajectory(int index, const std::string& message)
         : std::invalid_argument(message), index_(index) {}
     int index() const { return index_; }  // which trajectory, from 0; -1 for a single fit
 
-private:
+  private:
     int index_;
 };
 

@@ -25,7 +25,9 @@ float sampleAt(const cv::Mat& gray, double x, double y) {
     return top + fy * (bottom - top);
 }
 
-Eigen::Vector2d normalOf(const Eigen::Vector2d& tangent) { return {-tangent.y(), tangent.x()}; }
+Eigen::Vector2d normalOf(const Eigen::Vector2d& tangent) {
+    return {-tangent.y(), tangent.x()};
+}
 
 Eigen::Vector2d rotated(const Eigen::Vector2d& v, double angle) {
     const double c = std::cos(angle);
@@ -84,11 +86,16 @@ double localCurvature(const std::vector<Eigen::Vector2d>& centres, const Eigen::
 
 const char* toString(DetectionFailure failure) {
     switch (failure) {
-        case DetectionFailure::None: return "found";
-        case DetectionFailure::NoNeedleAtStart: return "no needle where it was expected";
-        case DetectionFailure::TooShort: return "only a short dark streak, not a needle";
-        case DetectionFailure::LeavesImage: return "the needle leaves the image";
-        case DetectionFailure::BadInput: return "bad input";
+        case DetectionFailure::None:
+            return "found";
+        case DetectionFailure::NoNeedleAtStart:
+            return "no needle where it was expected";
+        case DetectionFailure::TooShort:
+            return "only a short dark streak, not a needle";
+        case DetectionFailure::LeavesImage:
+            return "the needle leaves the image";
+        case DetectionFailure::BadInput:
+            return "bad input";
     }
     return "?";
 }
@@ -201,8 +208,8 @@ NeedleDetection NeedleDetector::follow(const cv::Mat& gray, const Configuration&
     // ridge follows: a bubble just beyond the tip must not extend the needle.
     const double gap_limit_px = config_.gap_tolerance_mm * ppm;
     const double max_steps = config_.max_length_mm / config_.step_mm;
-    const int confirm_run =
-        std::max(2, static_cast<int>(std::ceil(config_.confirm_after_gap_mm / config_.step_mm)) + 1);
+    const int confirm_run = std::max(
+        2, static_cast<int>(std::ceil(config_.confirm_after_gap_mm / config_.step_mm)) + 1);
     Eigen::Vector2d cursor = centres.back();
     double gap_px = 0.0;
     int run = 1;
@@ -290,7 +297,8 @@ NeedleDetection NeedleDetector::follow(const cv::Mat& gray, const Configuration&
         const Eigen::Vector2d d = centres[i] - mean;
         scatter += d * d.transpose();
     }
-    Eigen::Vector2d axis = Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);
+    Eigen::Vector2d axis =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(scatter).eigenvectors().col(1);
     if (axis.dot(end - centres[first]) < 0.0) {
         axis = -axis;
     }

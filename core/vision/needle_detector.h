@@ -20,34 +20,34 @@ namespace needlesteer::vision {
 
 struct NeedleDetectorConfig {
     double needle_diameter_mm = 0.8;
-    double step_mm = 0.5;              // ridge-following step
-    double lateral_search_mm = 0.6;    // sideways search of each step, once on the needle
-    double start_search_mm = 2.0;      // sideways search at the start point
-    double min_contrast = 0.12;        // relative darkness below which there is no needle
-    double gap_tolerance_mm = 1.0;     // a shorter break in the ridge is bridged...
-    double confirm_after_gap_mm = 1.5;  // ...when this much needle follows it (not a bubble)
+    double step_mm = 0.5;                // ridge-following step
+    double lateral_search_mm = 0.6;      // sideways search of each step, once on the needle
+    double start_search_mm = 2.0;        // sideways search at the start point
+    double min_contrast = 0.12;          // relative darkness below which there is no needle
+    double gap_tolerance_mm = 1.0;       // a shorter break in the ridge is bridged...
+    double confirm_after_gap_mm = 1.5;   // ...when this much needle follows it (not a bubble)
     double min_visible_length_mm = 3.0;  // a shorter dark streak is not a needle
-    double heading_fit_mm = 5.0;       // needle length the tip orientation is fitted on
-    double curvature_fit_mm = 16.0;    // needle length the local curvature is fitted on
+    double heading_fit_mm = 5.0;         // needle length the tip orientation is fitted on
+    double curvature_fit_mm = 16.0;      // needle length the local curvature is fitted on
     double max_length_mm = 300.0;
 };
 
 enum class DetectionFailure {
     None,
-    NoNeedleAtStart,    // nothing needle-like where the follower was put
-    TooShort,           // a dark streak shorter than min_visible_length_mm
-    LeavesImage,        // the needle runs out of the rectified image: its tip is not seen
-    BadInput,           // empty image, bad start
+    NoNeedleAtStart,  // nothing needle-like where the follower was put
+    TooShort,         // a dark streak shorter than min_visible_length_mm
+    LeavesImage,      // the needle runs out of the rectified image: its tip is not seen
+    BadInput,         // empty image, bad start
 };
 
 const char* toString(DetectionFailure failure);
 
 struct NeedleDetection {
     DetectionFailure failure = DetectionFailure::NoNeedleAtStart;
-    Configuration tip;                 // plane mm, radians
-    double contrast = 0.0;             // median relative darkness along the shaft, 0..1
-    double end_sharpness = 0.0;        // 1: the darkness stops at the tip; 0: fades out
-    double visible_length_mm = 0.0;    // followed length
+    Configuration tip;               // plane mm, radians
+    double contrast = 0.0;           // median relative darkness along the shaft, 0..1
+    double end_sharpness = 0.0;      // 1: the darkness stops at the tip; 0: fades out
+    double visible_length_mm = 0.0;  // followed length
     // Signed curvature of the last curvature_fit_mm of needle (NaN when less is visible
     // than half of that): the image's own estimate, independent of the prior.
     double measured_curvature_per_mm = 0.0;
@@ -57,7 +57,7 @@ struct NeedleDetection {
 };
 
 class NeedleDetector {
-public:
+  public:
     NeedleDetector(const NeedleDetectorConfig& config, double px_per_mm);
 
     const NeedleDetectorConfig& config() const { return config_; }
@@ -71,7 +71,7 @@ public:
     NeedleDetection follow(const cv::Mat& gray, const Configuration& start,
                            double curvature_per_mm) const;
 
-private:
+  private:
     struct Ridge {
         bool found = false;
         Eigen::Vector2d centre_px;

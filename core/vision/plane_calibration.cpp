@@ -86,15 +86,15 @@ struct TransferError {
 };
 
 double cross(const cv::Point2f& a, const cv::Point2f& b, const cv::Point2f& c) {
-    return static_cast<double>(b.x - a.x) * (c.y - b.y) - static_cast<double>(b.y - a.y) * (c.x - b.x);
+    return static_cast<double>(b.x - a.x) * (c.y - b.y) -
+           static_cast<double>(b.y - a.y) * (c.x - b.x);
 }
 
 // Why a view's board outline cannot give a good homography; empty when it can.
 std::string viewDegeneracy(const std::vector<cv::Point2f>& c, const ChessboardSpec& spec,
                            cv::Size image_size) {
     const int n = spec.cols;
-    const std::array<cv::Point2f, 4> quad = {c[0], c[static_cast<std::size_t>(n - 1)],
-                                             c.back(),
+    const std::array<cv::Point2f, 4> quad = {c[0], c[static_cast<std::size_t>(n - 1)], c.back(),
                                              c[static_cast<std::size_t>((spec.rows - 1) * n)]};
     double area = 0.0;
     int positive = 0;
@@ -134,11 +134,16 @@ Eigen::Vector2d applyH(const Eigen::Matrix3d& h, const cv::Point2f& p) {
 
 const char* toString(CalibrationRefusal refusal) {
     switch (refusal) {
-        case CalibrationRefusal::None: return "accepted";
-        case CalibrationRefusal::BoardNotFound: return "board not found";
-        case CalibrationRefusal::TooFewCorners: return "too few corners";
-        case CalibrationRefusal::Degenerate: return "degenerate geometry";
-        case CalibrationRefusal::RmsTooHigh: return "RMS error above threshold";
+        case CalibrationRefusal::None:
+            return "accepted";
+        case CalibrationRefusal::BoardNotFound:
+            return "board not found";
+        case CalibrationRefusal::TooFewCorners:
+            return "too few corners";
+        case CalibrationRefusal::Degenerate:
+            return "degenerate geometry";
+        case CalibrationRefusal::RmsTooHigh:
+            return "RMS error above threshold";
     }
     return "?";
 }
@@ -168,8 +173,8 @@ double resolutionByLeastSquares(const Views& views, const ChessboardSpec& spec) 
     return sum_d2 > 0.0 ? spec.square_mm * sum_d / sum_d2 : 0.0;
 }
 
-PlaneCalibration calibratePlane(const Views& views, const ChessboardSpec& spec,
-                                cv::Size image_size, const PlaneCalibrationOptions& options) {
+PlaneCalibration calibratePlane(const Views& views, const ChessboardSpec& spec, cv::Size image_size,
+                                const PlaneCalibrationOptions& options) {
     PlaneCalibration out;
     const auto refuse = [&](CalibrationRefusal why, std::string reason, int view = -1) {
         out.refusal = why;
@@ -245,9 +250,9 @@ PlaneCalibration calibratePlane(const Views& views, const ChessboardSpec& spec,
         Eigen::MatrixXd dst(2, spec.cornerCount());
         for (int j = 0; j < spec.cornerCount(); ++j) {
             src.col(j) = board[static_cast<std::size_t>(j)];
-            dst.col(j) = (h0 * image[static_cast<std::size_t>(v)][static_cast<std::size_t>(j)]
-                                   .homogeneous())
-                             .hnormalized();
+            dst.col(j) =
+                (h0 * image[static_cast<std::size_t>(v)][static_cast<std::size_t>(j)].homogeneous())
+                    .hnormalized();
         }
         const Eigen::MatrixXd rigid = Eigen::umeyama(src, dst, false);
         const int k = 8 + 3 * (v - 1);
@@ -256,8 +261,7 @@ PlaneCalibration calibratePlane(const Views& views, const ChessboardSpec& spec,
         x(k + 2) = std::atan2(rigid(1, 0), rigid(0, 0));
     }
 
-    TransferError functor{&image, &board, options.board_origin_mm,
-                          spec.cornerCount() * n_views};
+    TransferError functor{&image, &board, options.board_origin_mm, spec.cornerCount() * n_views};
     Eigen::NumericalDiff<TransferError> numerical(functor);
     Eigen::LevenbergMarquardt<Eigen::NumericalDiff<TransferError>> lm(numerical);
     lm.parameters.maxfev = 4000;

@@ -38,7 +38,7 @@ const char* toString(CalibrationRefusal refusal);
 
 struct PlaneCalibration {
     CalibrationRefusal refusal = CalibrationRefusal::None;
-    std::string reason;  // empty when accepted
+    std::string reason;     // empty when accepted
     int refused_view = -1;  // the view a per-view refusal is about, -1 otherwise
 
     Eigen::Matrix3d image_to_plane = Eigen::Matrix3d::Identity();  // normalised: h33 = 1

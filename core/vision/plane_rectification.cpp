@@ -24,7 +24,8 @@ PlaneRectification::PlaneRectification(const Eigen::Matrix3d& image_to_plane, cv
       image_size_(image_size),
       px_per_mm_(px_per_mm),
       rectified_size_mm_(rectified_size_mm) {
-    if (!image_to_plane.allFinite() || Eigen::FullPivLU<Eigen::Matrix3d>(image_to_plane).rank() < 3) {
+    if (!image_to_plane.allFinite() ||
+        Eigen::FullPivLU<Eigen::Matrix3d>(image_to_plane).rank() < 3) {
         throw std::invalid_argument("the rectification homography is singular or not finite");
     }
     if (!(px_per_mm > 0.0) || !std::isfinite(px_per_mm)) {
@@ -92,10 +93,10 @@ Rectifier::Rectifier(const PlaneRectification& rectification) : rectification_(r
 void Rectifier::rectify(const cv::Mat& frame, cv::Mat& rectified) const {
     if (frame.size() != rectification_.imageSize()) {
         const cv::Size want = rectification_.imageSize();
-        throw std::invalid_argument(
-            "frame of " + std::to_string(frame.cols) + "x" + std::to_string(frame.rows) +
-            " pixels, but the calibration was made for " + std::to_string(want.width) + "x" +
-            std::to_string(want.height));
+        throw std::invalid_argument("frame of " + std::to_string(frame.cols) + "x" +
+                                    std::to_string(frame.rows) +
+                                    " pixels, but the calibration was made for " +
+                                    std::to_string(want.width) + "x" + std::to_string(want.height));
     }
     cv::remap(frame, rectified, map_xy_, map_frac_, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
               cv::Scalar::all(0));

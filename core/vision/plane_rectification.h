@@ -13,12 +13,12 @@ namespace needlesteer::vision {
 // (c, r) covers plane [c, c + 1) / px_per_mm x [r, r + 1) / px_per_mm and its centre is
 // plane ((c + 0.5) / px_per_mm, (r + 0.5) / px_per_mm).
 class PlaneRectification {
-public:
+  public:
     PlaneRectification() = default;
     // `image_to_plane` maps homogeneous image pixels to homogeneous plane millimetres.
     // Throws std::invalid_argument for a singular homography, a non-positive px/mm or size.
-    PlaneRectification(const Eigen::Matrix3d& image_to_plane, cv::Size image_size,
-                       double px_per_mm, const Eigen::Vector2d& rectified_size_mm);
+    PlaneRectification(const Eigen::Matrix3d& image_to_plane, cv::Size image_size, double px_per_mm,
+                       const Eigen::Vector2d& rectified_size_mm);
 
     const Eigen::Matrix3d& imageToPlaneHomography() const { return image_to_plane_; }
     const Eigen::Matrix3d& planeToImageHomography() const { return plane_to_image_; }
@@ -38,7 +38,7 @@ public:
     // Maps homogeneous rectified pixels to homogeneous camera image pixels.
     Eigen::Matrix3d rectifiedToImageHomography() const;
 
-private:
+  private:
     Eigen::Matrix3d image_to_plane_ = Eigen::Matrix3d::Identity();
     Eigen::Matrix3d plane_to_image_ = Eigen::Matrix3d::Identity();
     cv::Size image_size_{0, 0};
@@ -49,7 +49,7 @@ private:
 // Rectifies camera frames: the look-up tables are built once, so a frame costs one
 // cv::remap (bilinear). Safe to call from several threads (const, no hidden state).
 class Rectifier {
-public:
+  public:
     explicit Rectifier(const PlaneRectification& rectification);
 
     const PlaneRectification& rectification() const { return rectification_; }
@@ -59,10 +59,10 @@ public:
     // camera image size: a calibration is only valid for the image size it was made at.
     void rectify(const cv::Mat& frame, cv::Mat& rectified) const;
 
-private:
+  private:
     PlaneRectification rectification_;
-    cv::Mat map_xy_;     // CV_16SC2: integer source pixel
-    cv::Mat map_frac_;   // CV_16UC1: interpolation table index
+    cv::Mat map_xy_;    // CV_16SC2: integer source pixel
+    cv::Mat map_frac_;  // CV_16UC1: interpolation table index
 };
 
 }  // namespace needlesteer::vision

@@ -37,7 +37,9 @@ void TipKalmanFilter::reset(const Configuration& q, const Matrix3& q_covariance)
     p_(3, 3) = noise_.curvature_error_sigma_per_mm * noise_.curvature_error_sigma_per_mm;
 }
 
-double TipKalmanFilter::curvatureErrorSigma() const { return std::sqrt(p_(3, 3)); }
+double TipKalmanFilter::curvatureErrorSigma() const {
+    return std::sqrt(p_(3, 3));
+}
 
 void TipKalmanFilter::predict(double ds, double expected_kappa, double depth_sigma_mm) {
     const double phi = x_(2);
@@ -47,7 +49,8 @@ void TipKalmanFilter::predict(double ds, double expected_kappa, double depth_sig
     // central differences of the closed form (well conditioned at any kappa).
     const Eigen::Vector2d d_phi(-move.y(), move.x());
     const double h = 1e-6;
-    const Eigen::Vector2d d_kappa = (arcMove(phi, kappa + h, ds) - arcMove(phi, kappa - h, ds)) / (2.0 * h);
+    const Eigen::Vector2d d_kappa =
+        (arcMove(phi, kappa + h, ds) - arcMove(phi, kappa - h, ds)) / (2.0 * h);
     Matrix4 f = Matrix4::Identity();
     f.block<2, 1>(0, 2) = d_phi;
     f.block<2, 1>(0, 3) = d_kappa;

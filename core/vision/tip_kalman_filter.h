@@ -15,17 +15,17 @@
 namespace needlesteer::vision {
 
 struct TipFilterNoise {
-    double position_sigma_per_sqrt_mm = 0.05;  // lateral wander per mm inserted (mm/sqrt(mm))
-    double curvature_sigma_per_mm = 0.002;     // short-term curvature noise (tissue), 1/mm
+    double position_sigma_per_sqrt_mm = 0.05;     // lateral wander per mm inserted (mm/sqrt(mm))
+    double curvature_sigma_per_mm = 0.002;        // short-term curvature noise (tissue), 1/mm
     double curvature_error_sigma_per_mm = 0.004;  // initial uncertainty of the expected curvature
     double curvature_error_drift_per_sqrt_mm = 0.0003;  // its random walk per sqrt(mm) inserted
-    double depth_sigma_fraction = 0.15;        // relative error of the depth increment
-    double depth_sigma_mm = 0.05;              // and its floor
-    double angle_sigma_deg_per_frame = 0.15;   // heading wander per frame
+    double depth_sigma_fraction = 0.15;                 // relative error of the depth increment
+    double depth_sigma_mm = 0.05;                       // and its floor
+    double angle_sigma_deg_per_frame = 0.15;            // heading wander per frame
 };
 
 class TipKalmanFilter {
-public:
+  public:
     using Vector4 = Eigen::Vector4d;
     using Matrix4 = Eigen::Matrix4d;
     using Matrix3 = Eigen::Matrix3d;
@@ -53,7 +53,7 @@ public:
     double curvatureError() const { return x_(3); }
     double curvatureErrorSigma() const;
 
-private:
+  private:
     TipFilterNoise noise_;
     Vector4 x_ = Vector4::Zero();  // x, y (mm), phi (rad), delta kappa (1/mm)
     Matrix4 p_ = Matrix4::Identity();

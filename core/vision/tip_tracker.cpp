@@ -12,15 +12,17 @@ namespace needlesteer::vision {
 
 const char* toString(TrackState state) {
     switch (state) {
-        case TrackState::Searching: return "searching";
-        case TrackState::Tracking: return "tracking";
-        case TrackState::Lost: return "lost";
+        case TrackState::Searching:
+            return "searching";
+        case TrackState::Tracking:
+            return "tracking";
+        case TrackState::Lost:
+            return "lost";
     }
     return "?";
 }
 
-TipTracker::TipTracker(const TipTrackerConfig& config, double px_per_mm,
-                       const Configuration& entry)
+TipTracker::TipTracker(const TipTrackerConfig& config, double px_per_mm, const Configuration& entry)
     : config_(config),
       detector_(config.detector, px_per_mm),
       filter_(config.filter),
@@ -38,8 +40,9 @@ void TipTracker::reset(const Configuration& entry) {
     last_detection_ = NeedleDetection{};
     const double sigma = config_.entry_sigma_mm;
     const double sigma_angle = degToRad(config_.entry_sigma_deg);
-    filter_.reset(entry, Eigen::Vector3d(sigma * sigma, sigma * sigma, sigma_angle * sigma_angle)
-                             .asDiagonal());
+    filter_.reset(
+        entry,
+        Eigen::Vector3d(sigma * sigma, sigma * sigma, sigma_angle * sigma_angle).asDiagonal());
     last_accepted_ = entry;
 }
 
@@ -50,8 +53,8 @@ double TipTracker::confidenceOf(const NeedleDetection& d) const {
     // than fades, and enough needle seen: each in [0, 1].
     const double contrast = std::clamp((d.contrast - threshold) / threshold, 0.0, 1.0);
     const double sharpness = 0.5 + 0.5 * d.end_sharpness;
-    const double length = std::clamp(0.5 + 0.5 * (d.visible_length_mm - min_length) / min_length,
-                                     0.0, 1.0);
+    const double length =
+        std::clamp(0.5 + 0.5 * (d.visible_length_mm - min_length) / min_length, 0.0, 1.0);
     return contrast * sharpness * length;
 }
 
@@ -80,9 +83,10 @@ Configuration TipTracker::shaftPointBehind(const Configuration& tip, double kapp
     if (std::abs(kappa * back) < 1e-9) {
         q.position = tip.position - back * tip.heading();
     } else {
-        q.position = tip.position - Eigen::Vector2d(std::sin(tip.angle_rad) - std::sin(q.angle_rad),
-                                                    std::cos(q.angle_rad) - std::cos(tip.angle_rad)) /
-                                        kappa;
+        q.position =
+            tip.position - Eigen::Vector2d(std::sin(tip.angle_rad) - std::sin(q.angle_rad),
+                                           std::cos(q.angle_rad) - std::cos(tip.angle_rad)) /
+                               kappa;
     }
     return q;
 }
@@ -116,8 +120,8 @@ TipEstimate TipTracker::update(const cv::Mat& rectified, const InsertionPrior& p
         }
         filter_.predict(ds, kappa, sigma_ds);
         const Configuration predicted = filter_.state();
-        detection = detector_.follow(*gray, shaftPointBehind(predicted, kappa, config_.shaft_back_mm),
-                                     kappa);
+        detection = detector_.follow(
+            *gray, shaftPointBehind(predicted, kappa, config_.shaft_back_mm), kappa);
         if (!detection.found() && detection.failure != DetectionFailure::LeavesImage) {
             // Off the shaft (a poor prediction): follow the whole needle from the entry.
             NeedleDetection from_entry = detector_.follow(*gray, entry_, kappa);
@@ -156,8 +160,9 @@ TipEstimate TipTracker::update(const cv::Mat& rectified, const InsertionPrior& p
             }
             const Configuration now = filter_.state();
             if (state_ == TrackState::Tracking) {
-                const double progress = (now.position - last_accepted_.position).dot(now.heading()) /
-                                        frames_since_accepted_;
+                const double progress =
+                    (now.position - last_accepted_.position).dot(now.heading()) /
+                    frames_since_accepted_;
                 speed_mm_per_frame_ =
                     speed_known_ ? 0.7 * speed_mm_per_frame_ + 0.3 * progress : progress;
                 speed_known_ = true;

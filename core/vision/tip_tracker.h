@@ -42,28 +42,28 @@ struct TipTrackerConfig {
     TipFilterNoise filter;
     double measurement_sigma_mm = 0.1;
     double measurement_sigma_deg = 0.6;
-    double entry_sigma_mm = 1.5;       // how well the entry point is known
+    double entry_sigma_mm = 1.5;  // how well the entry point is known
     double entry_sigma_deg = 4.0;
-    double shaft_back_mm = 20.0;       // tracking puts the follower this far behind the prediction
-    double gate_chi2 = 16.27;          // 3 dof, 99.9 %
+    double shaft_back_mm = 20.0;  // tracking puts the follower this far behind the prediction
+    double gate_chi2 = 16.27;     // 3 dof, 99.9 %
     double min_confidence = 0.5;
     int misses_before_lost = 6;
 };
 
 struct TipEstimate {
     TrackState state = TrackState::Searching;
-    bool found = false;        // a measurement was accepted in this frame
-    Configuration tip;         // filtered q_tip (plane mm, rad); meaningful when found
+    bool found = false;  // a measurement was accepted in this frame
+    Configuration tip;   // filtered q_tip (plane mm, rad); meaningful when found
     Eigen::Matrix3d covariance = Eigen::Matrix3d::Identity();
     // The curvature the needle is following: the prior's plus the filter's learnt error.
     double curvature_per_mm = 0.0;
-    double confidence = 0.0;   // 0..1, of this frame's measurement
-    Configuration measured;    // this frame's raw detection (when a detection was made)
-    std::string reason;        // why not found
+    double confidence = 0.0;  // 0..1, of this frame's measurement
+    Configuration measured;   // this frame's raw detection (when a detection was made)
+    std::string reason;       // why not found
 };
 
 class TipTracker {
-public:
+  public:
     // `px_per_mm` of the rectified frames; `entry` is q_init, where the needle enters.
     TipTracker(const TipTrackerConfig& config, double px_per_mm, const Configuration& entry);
 
@@ -77,10 +77,12 @@ public:
     TrackState state() const { return state_; }
     const NeedleDetection& lastDetection() const { return last_detection_; }
 
-private:
+  private:
     double confidenceOf(const NeedleDetection& detection) const;
-    Eigen::Matrix3d measurementCovariance(const NeedleDetection& detection, double confidence) const;
-    Configuration shaftPointBehind(const Configuration& tip, double curvature, double back_mm) const;
+    Eigen::Matrix3d measurementCovariance(const NeedleDetection& detection,
+                                          double confidence) const;
+    Configuration shaftPointBehind(const Configuration& tip, double curvature,
+                                   double back_mm) const;
 
     TipTrackerConfig config_;
     NeedleDetector detector_;

@@ -23,8 +23,9 @@ CameraKind cameraKindOf(const std::string& spec) {
 std::unique_ptr<CameraSource> openCamera(const std::string& spec,
                                          const CameraOpenOptions& options) {
     if (spec.empty()) {
-        throw CameraError("camera: no camera named (expected sim, an index, /dev/videoN or a "
-                          "recording)");
+        throw CameraError(
+            "camera: no camera named (expected sim, an index, /dev/videoN or a "
+            "recording)");
     }
     switch (cameraKindOf(spec)) {
         case CameraKind::Simulated:

@@ -16,7 +16,7 @@
 namespace needlesteer::camera {
 
 class CameraError : public std::runtime_error {
-public:
+  public:
     using std::runtime_error::runtime_error;
 };
 
@@ -35,7 +35,7 @@ struct GrabResult {
 };
 
 class CameraSource {
-public:
+  public:
     virtual ~CameraSource() = default;
 
     // What the calibration file records as the camera ("sim", "/dev/video0", a path).

@@ -1,9 +1,9 @@
 #include "hw/camera/device_camera.h"
 
+#include <sys/stat.h>
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-#include <sys/stat.h>
 
 namespace needlesteer::camera {
 namespace {

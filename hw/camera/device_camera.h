@@ -18,7 +18,7 @@ struct DeviceCameraRequest {
 };
 
 class DeviceCamera final : public CameraSource {
-public:
+  public:
     // Throws CameraError when the device does not exist or cannot be opened or delivers
     // no frame; the message names the device.
     explicit DeviceCamera(const DeviceCameraRequest& request);
@@ -28,7 +28,7 @@ public:
     double framesPerSecond() const override { return actual_fps_; }
     GrabResult grab() override;
 
-private:
+  private:
     DeviceCameraRequest request_;
     cv::VideoCapture capture_;
     cv::Size actual_size_;

@@ -17,8 +17,8 @@ constexpr double kShiftScale = 1 << kShift;
 constexpr int kNoiseMargin = 32;  // per-frame offsets into the noise pattern
 
 // Colours (BGR) of what a webcam sees in front of the rig.
-const cv::Vec3f kBackground(62.0F, 58.0F, 55.0F);    // the dark room behind the phantom
-const cv::Vec3f kPhantom(200.0F, 214.0F, 222.0F);    // translucent plastisol, lit
+const cv::Vec3f kBackground(62.0F, 58.0F, 55.0F);      // the dark room behind the phantom
+const cv::Vec3f kPhantom(200.0F, 214.0F, 222.0F);      // translucent plastisol, lit
 const cv::Vec3f kObstacleTint(80.0F, 110.0F, 175.0F);  // a red-brown inclusion
 const cv::Vec3f kPaper(236.0F, 238.0F, 236.0F);
 const cv::Vec3f kInk(28.0F, 28.0F, 30.0F);
@@ -88,11 +88,11 @@ cv::Mat coverage(cv::Size size, const Eigen::Matrix3d& h,
     if (projected.empty()) {
         return mask;
     }
-    const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::floor(x0)) - 1,
-                                            static_cast<int>(std::floor(y0)) - 1),
-                                  cv::Point(static_cast<int>(std::ceil(x1)) + 2,
-                                            static_cast<int>(std::ceil(y1)) + 2)) &
-                         cv::Rect(cv::Point(0, 0), size);
+    const cv::Rect box =
+        cv::Rect(
+            cv::Point(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1),
+            cv::Point(static_cast<int>(std::ceil(x1)) + 2, static_cast<int>(std::ceil(y1)) + 2)) &
+        cv::Rect(cv::Point(0, 0), size);
     if (box.area() <= 0) {
         return mask;
     }
@@ -102,9 +102,10 @@ cv::Mat coverage(cv::Size size, const Eigen::Matrix3d& h,
     for (const auto& polygon : projected) {
         fine.emplace_back();
         for (const Eigen::Vector2d& q : polygon) {
-            fine.back().emplace_back(
-                static_cast<int>(std::lround(((q.x() - box.x + 0.5) * kFactor - 0.5) * kShiftScale)),
-                static_cast<int>(std::lround(((q.y() - box.y + 0.5) * kFactor - 0.5) * kShiftScale)));
+            fine.back().emplace_back(static_cast<int>(std::lround(
+                                         ((q.x() - box.x + 0.5) * kFactor - 0.5) * kShiftScale)),
+                                     static_cast<int>(std::lround(
+                                         ((q.y() - box.y + 0.5) * kFactor - 0.5) * kShiftScale)));
         }
     }
     cv::Mat big = cv::Mat::zeros(box.height * kFactor, box.width * kFactor, CV_8UC1);
@@ -171,7 +172,8 @@ cv::Mat needleCoverage(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector
     for (std::size_t i = 0; i < n; ++i) {
         const Eigen::Vector2d tangent =
             (centre_mm[std::min(i + 1, n - 1)] - centre_mm[i == 0 ? 0 : i - 1]).normalized();
-        const Eigen::Vector2d normal = 0.5 * diameter_mm * Eigen::Vector2d(-tangent.y(), tangent.x());
+        const Eigen::Vector2d normal =
+            0.5 * diameter_mm * Eigen::Vector2d(-tangent.y(), tangent.x());
         c[i] = project(h, centre_mm[i]);
         half_width[i] =
             0.5 * (project(h, centre_mm[i] + normal) - project(h, centre_mm[i] - normal)).norm();
@@ -203,8 +205,10 @@ cv::Mat needleCoverage(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector
         const double r = hw + 1.5;
         const int cx0 = std::max(box.x, static_cast<int>(std::floor(std::min(a.x(), b.x()) - r)));
         const int cy0 = std::max(box.y, static_cast<int>(std::floor(std::min(a.y(), b.y()) - r)));
-        const int cx1 = std::min(box.x + box.width - 1, static_cast<int>(std::ceil(std::max(a.x(), b.x()) + r)));
-        const int cy1 = std::min(box.y + box.height - 1, static_cast<int>(std::ceil(std::max(a.y(), b.y()) + r)));
+        const int cx1 = std::min(box.x + box.width - 1,
+                                 static_cast<int>(std::ceil(std::max(a.x(), b.x()) + r)));
+        const int cy1 = std::min(box.y + box.height - 1,
+                                 static_cast<int>(std::ceil(std::max(a.y(), b.y()) + r)));
         const bool first = i == 0;
         const bool last = i + 2 == n;
         for (int y = cy0; y <= cy1; ++y) {
@@ -212,7 +216,8 @@ cv::Mat needleCoverage(const Eigen::Matrix3d& h, const std::vector<Eigen::Vector
             for (int x = cx0; x <= cx1; ++x) {
                 const Eigen::Vector2d p(x, y);
                 const double u = (p - a).dot(dir);
-                const double lateral = std::abs(dir.x() * (p.y() - a.y()) - dir.y() * (p.x() - a.x()));
+                const double lateral =
+                    std::abs(dir.x() * (p.y() - a.y()) - dir.y() * (p.x() - a.x()));
                 double d;
                 if (first && u < 0.0) {
                     d = std::max(lateral - hw, -u);  // flat end at the entry
@@ -237,7 +242,8 @@ PhantomRenderer::PhantomRenderer(const SimulatedCameraConfig& config)
     : config_(config), plane_to_image_(config.camera.planeToImage()) {
     const cv::Size size = config.camera.image_size;
     if (size.width <= 0 || size.height <= 0 || size.area() > 40'000'000) {
-        throw std::invalid_argument("simulated camera: image size must be positive and at most 40 Mpx");
+        throw std::invalid_argument(
+            "simulated camera: image size must be positive and at most 40 Mpx");
     }
     if (!(config.fps > 0.0) || !(config.camera.distance_mm > 0.0)) {
         throw std::invalid_argument("simulated camera: frame rate and distance must be positive");
@@ -379,7 +385,8 @@ void PhantomRenderer::render(const std::vector<Eigen::Vector2d>& needle_mm, doub
     if (needle_mm.size() >= 2) {
         const double pad = std::ceil(4.0 * config_.blur_sigma_px) + 1.0;
         cv::Rect box;
-        cv::Mat mask = needleCoverage(plane_to_image_, needle_mm, needle_diameter_mm_, pad, size, box);
+        cv::Mat mask =
+            needleCoverage(plane_to_image_, needle_mm, needle_diameter_mm_, pad, size, box);
         if (!mask.empty()) {
             if (config_.blur_sigma_px > 0.0) {
                 cv::GaussianBlur(mask, mask, cv::Size(0, 0), config_.blur_sigma_px);
@@ -407,7 +414,8 @@ void PhantomRenderer::render(const std::vector<Eigen::Vector2d>& needle_mm, doub
     const double phase = 2.0 * kPi * t_s / config_.lighting_period_s;
     const double brightness = 1.0 + config_.lighting_drift * std::sin(phase + 0.7);
     const double gradient = config_.lighting_drift * std::sin(0.618 * phase);
-    const std::uint64_t h = mix(config_.seed * 0x100000001B3ULL + static_cast<std::uint64_t>(frame_index));
+    const std::uint64_t h =
+        mix(config_.seed * 0x100000001B3ULL + static_cast<std::uint64_t>(frame_index));
     const int oy = static_cast<int>(h % kNoiseMargin);
     const int ox = static_cast<int>((h >> 20) % kNoiseMargin);
     std::vector<float> gain(static_cast<std::size_t>(size.width) * 3);

@@ -26,7 +26,9 @@ Polygon rectangle(double x0, double y0, double x1, double y1) {
     return Polygon{{{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}}};
 }
 
-bool samePolygon(const Polygon& a, const Polygon& b) { return a.vertices == b.vertices; }
+bool samePolygon(const Polygon& a, const Polygon& b) {
+    return a.vertices == b.vertices;
+}
 
 bool sameObstacle(const Obstacle& a, const Obstacle& b) {
     if (a.id != b.id || a.shape.index() != b.shape.index()) {
@@ -73,8 +75,8 @@ PhantomScene phantomSceneFor(const Scenario& scenario) {
     PhantomScene scene;
     const Bounds b = boundsOf(scenario.workspace.polygon);
     constexpr double kMargin = 12.0;
-    scene.phantom = rectangle(b.x_min - kMargin, b.y_min - kMargin, b.x_max + kMargin,
-                              b.y_max + kMargin);
+    scene.phantom =
+        rectangle(b.x_min - kMargin, b.y_min - kMargin, b.x_max + kMargin, b.y_max + kMargin);
     scene.obstacles = scenario.obstacles;
     const double w = b.x_max - b.x_min;
     const double h = b.y_max - b.y_min;
@@ -88,8 +90,8 @@ PhantomScene phantomSceneFor(const Scenario& scenario) {
     gripper.softness_mm = 5.0;
     scene.shadows.push_back(gripper);
     Shadow hand;
-    hand.region = rectangle(b.x_min + 0.05 * w, b.y_min + 0.62 * h, b.x_min + 0.75 * w,
-                            b.y_min + 0.78 * h);
+    hand.region =
+        rectangle(b.x_min + 0.05 * w, b.y_min + 0.62 * h, b.x_min + 0.75 * w, b.y_min + 0.78 * h);
     hand.darkness = 0.3;
     hand.softness_mm = 8.0;
     scene.shadows.push_back(hand);
@@ -129,13 +131,12 @@ std::vector<Eigen::Vector2d> arcPolyline(const Configuration& entry, double kapp
         const double phi = entry.angle_rad + kappa_per_mm * s;
         Eigen::Vector2d p;
         if (std::abs(kappa_per_mm * s) < 1e-9) {
-            p = entry.position + s * Eigen::Vector2d(std::cos(entry.angle_rad),
-                                                     std::sin(entry.angle_rad));
-        } else {
             p = entry.position +
-                Eigen::Vector2d(std::sin(phi) - std::sin(entry.angle_rad),
-                                std::cos(entry.angle_rad) - std::cos(phi)) /
-                    kappa_per_mm;
+                s * Eigen::Vector2d(std::cos(entry.angle_rad), std::sin(entry.angle_rad));
+        } else {
+            p = entry.position + Eigen::Vector2d(std::sin(phi) - std::sin(entry.angle_rad),
+                                                 std::cos(entry.angle_rad) - std::cos(phi)) /
+                                     kappa_per_mm;
         }
         points.push_back(p);
     }

@@ -29,7 +29,7 @@ struct BoardPlacement {
 };
 
 struct PhantomScene {
-    Polygon phantom;                 // outline of the translucent block
+    Polygon phantom;                  // outline of the translucent block
     std::vector<Obstacle> obstacles;  // drawn as darker, tinted inclusions
     std::vector<Shadow> shadows;
     // The needle's true shape, from the entry point to the tip (given by the simulated

@@ -9,8 +9,7 @@ namespace needlesteer::camera {
 Eigen::Matrix3d PinholeCamera::intrinsics() const {
     const double f = focalLengthPx();
     Eigen::Matrix3d k;
-    k << f, 0.0, 0.5 * (image_size.width - 1), 0.0, f, 0.5 * (image_size.height - 1), 0.0, 0.0,
-        1.0;
+    k << f, 0.0, 0.5 * (image_size.width - 1), 0.0, f, 0.5 * (image_size.height - 1), 0.0, 0.0, 1.0;
     return k;
 }
 

@@ -79,7 +79,9 @@ long RecordedCamera::frameCount() const {
     return n > 0.0 ? static_cast<long>(n) : -1;
 }
 
-GrabResult RecordedCamera::grab() { return isImageSequence() ? grabImage() : grabVideo(); }
+GrabResult RecordedCamera::grab() {
+    return isImageSequence() ? grabImage() : grabVideo();
+}
 
 GrabResult RecordedCamera::grabImage() {
     GrabResult result;

@@ -13,7 +13,7 @@
 namespace needlesteer::camera {
 
 class RecordedCamera final : public CameraSource {
-public:
+  public:
     // `fps` dates the frames of an image sequence (frame k at k / fps); a video uses its own
     // timestamps. Throws CameraError naming the path when it does not exist, holds no image,
     // or cannot be decoded.
@@ -28,7 +28,7 @@ public:
     // Number of frames when known (image sequences, most video containers), else -1.
     long frameCount() const;
 
-private:
+  private:
     GrabResult grabImage();
     GrabResult grabVideo();
 

@@ -18,7 +18,7 @@
 namespace needlesteer::camera {
 
 class SimulatedCamera final : public CameraSource {
-public:
+  public:
     explicit SimulatedCamera(const SimulatedCameraConfig& config = {},
                              const PhantomScene& scene = {});
 
@@ -41,7 +41,7 @@ public:
     // The simulation's truth (plane mm -> image px): for tests, never for the tracker.
     Eigen::Matrix3d truePlaneToImage() const { return renderer_.planeToImage(); }
 
-private:
+  private:
     SimulatedCameraConfig config_;
     std::mutex mutex_;  // guards scene_, scene_changed_ (the camera thread is not real-time)
     PhantomScene scene_;

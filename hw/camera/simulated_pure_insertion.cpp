@@ -13,7 +13,8 @@ SimulatedPureInsertion::SimulatedPureInsertion(SimulatedCamera& camera, const Ph
 Configuration SimulatedPureInsertion::tipAt(double depth_mm) const {
     Configuration q;
     q.angle_rad = truth_.entry.angle_rad + truth_.kappa_per_mm * depth_mm;
-    const std::vector<Eigen::Vector2d> arc = arcPolyline(truth_.entry, truth_.kappa_per_mm, depth_mm);
+    const std::vector<Eigen::Vector2d> arc =
+        arcPolyline(truth_.entry, truth_.kappa_per_mm, depth_mm);
     q.position = arc.empty() ? truth_.entry.position : arc.back();
     return q;
 }

@@ -25,7 +25,7 @@ struct PureInsertionTruth {
 };
 
 class SimulatedPureInsertion {
-public:
+  public:
     struct Step {
         vision::CameraFrame frame;
         double depth_mm = 0.0;            // inserted depth at the frame's capture
@@ -45,7 +45,7 @@ public:
     // True tip at a given depth (the arc of the unicycle model).
     Configuration tipAt(double depth_mm) const;
 
-private:
+  private:
     SimulatedCamera& camera_;
     PhantomScene scene_;
     PureInsertionTruth truth_;

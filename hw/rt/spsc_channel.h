@@ -18,7 +18,7 @@ class SpscChannel {
     static_assert(Capacity >= 2 && (Capacity & (Capacity - 1)) == 0,
                   "capacity must be a power of two");
 
-public:
+  public:
     // Producer side. Returns false (and counts a drop) when the channel is full: the
     // producer never waits.
     bool tryPush(const T& item) noexcept {
@@ -64,7 +64,7 @@ public:
     std::size_t dropped() const noexcept { return dropped_.load(std::memory_order_relaxed); }
     static constexpr std::size_t capacity() { return Capacity - 1; }
 
-private:
+  private:
     // Head and tail on their own cache lines so producer and consumer do not false-share.
     alignas(64) std::atomic<std::size_t> head_{0};
     alignas(64) std::atomic<std::size_t> tail_{0};
@@ -86,10 +86,10 @@ template <typename T>
 class LatestValue {
     static_assert(std::is_trivially_copyable_v<T>, "values must be trivially copyable");
 
-public:
+  public:
     void publish(const T& value) noexcept {
         const unsigned seq = seq_.load(std::memory_order_relaxed);  // one producer
-        seq_.store(seq + 1, std::memory_order_relaxed);              // odd: writing
+        seq_.store(seq + 1, std::memory_order_relaxed);             // odd: writing
         copyIn(value);  // release stores: each publishes the odd number above
         seq_.store(seq + 2, std::memory_order_release);  // even: stable
     }
@@ -112,7 +112,7 @@ public:
         }
     }
 
-private:
+  private:
     // Byte-wise atomic copies keep the seqlock free of data races.
     void copyIn(const T& value) noexcept {
         const auto* src = reinterpret_cast<const unsigned char*>(&value);

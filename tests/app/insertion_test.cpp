@@ -4,10 +4,10 @@
 
 #include <filesystem>
 
+#include <gtest/gtest.h>
 #include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTest>
-#include <gtest/gtest.h>
 
 #include "app/console/main_window.h"
 #include "app/console/simulated_rig_session.h"
@@ -39,7 +39,7 @@ RigConfig fastRig() {
 }
 
 class InsertionTest : public ::testing::Test {
-protected:
+  protected:
     void open(const RigConfig& config) {
         QStandardPaths::setTestModeEnabled(true);
         window = std::make_unique<MainWindow>(composeConsole(config, QString()));
@@ -80,8 +80,9 @@ protected:
         ASSERT_TRUE(seen.has_value());
         key(Qt::Key_K);
         const QPoint from = at(seen->position.x(), seen->position.y());
-        const QPoint to = from + QPoint(static_cast<int>(std::lround(40 * std::cos(seen->angle_rad))),
-                                        static_cast<int>(std::lround(40 * std::sin(seen->angle_rad))));
+        const QPoint to =
+            from + QPoint(static_cast<int>(std::lround(40 * std::cos(seen->angle_rad))),
+                          static_cast<int>(std::lround(40 * std::sin(seen->angle_rad))));
         drag(view(), from, to);
     }
     void drawScenario(const Eigen::Vector2d& target) {
@@ -110,8 +111,8 @@ protected:
     void stamp(const char* what) {
         static const auto t0 = std::chrono::steady_clock::now();
         std::fprintf(stderr, "STAMP %8.3f s %s (samples %zu)\n",
-                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), what,
-                     samples.size());
+                     std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+                     what, samples.size());
     }
 
     std::unique_ptr<MainWindow> window;
@@ -121,8 +122,9 @@ protected:
 TEST_F(InsertionTest, TwoTipCorrectionsBringTheNeedleToTheTarget) {
     open(fastRig());
     // Every insertion is recorded without being asked (issue 7): into a scratch folder here.
-    const auto sessions = std::filesystem::temp_directory_path() /
-                          ("needlesteer-insertion-test-" + std::to_string(QCoreApplication::applicationPid()));
+    const auto sessions =
+        std::filesystem::temp_directory_path() /
+        ("needlesteer-insertion-test-" + std::to_string(QCoreApplication::applicationPid()));
     std::filesystem::remove_all(sessions);
     window->procedure()->setSessionFolder(sessions);
     QSignalSpy saved(window->procedure(), &ProcedureController::sessionSaved);
@@ -149,7 +151,8 @@ TEST_F(InsertionTest, TwoTipCorrectionsBringTheNeedleToTheTarget) {
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Done ||
                                  window->procedure()->phase() == RunPhase::Faulted,
                              120000);
-    ASSERT_EQ(window->procedure()->phase(), RunPhase::Done) << window->noticeBanner()->text().toStdString();
+    ASSERT_EQ(window->procedure()->phase(), RunPhase::Done)
+        << window->noticeBanner()->text().toStdString();
 
     EXPECT_GE(window->procedure()->replans(), 2);  // every correction replanned
 
@@ -193,7 +196,8 @@ TEST_F(InsertionTest, EscapeStopsTheMotionWithinOneControlCycle) {
     planAndStart();
     ASSERT_EQ(rig()->simulationSpeed(), 1.0);
     // Wait until the needle is really moving: inserting and spinning.
-    QTRY_VERIFY_WITH_TIMEOUT(!samples.empty() && samples.back().nu_mm_s > 0.0 && depth() > 0.2, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(!samples.empty() && samples.back().nu_mm_s > 0.0 && depth() > 0.2,
+                             10000);
     stamp("moving");
     const std::uint64_t cycles_at_press = rig()->cyclesRun();
     QTest::keyClick(window.get(), Qt::Key_Escape);
@@ -204,7 +208,8 @@ TEST_F(InsertionTest, EscapeStopsTheMotionWithinOneControlCycle) {
     // The cycle running at the press may have read its commands already; the next one
     // cannot have: from it on, no insertion and no spin.
     for (std::size_t i = cycles_at_press + 1; i < samples.size(); ++i) {
-        ASSERT_EQ(samples[i].nu_mm_s, 0.0) << "cycle " << i << " (press at " << cycles_at_press << ")";
+        ASSERT_EQ(samples[i].nu_mm_s, 0.0)
+            << "cycle " << i << " (press at " << cycles_at_press << ")";
         ASSERT_EQ(samples[i].omega_rad_s, 0.0) << "cycle " << i;
         ASSERT_EQ(samples[i].fsm_state, DutyCycleState::Stop) << "cycle " << i;
     }
@@ -216,7 +221,8 @@ TEST_F(InsertionTest, EscapeStopsTheMotionWithinOneControlCycle) {
     window->action("resume")->trigger();
     EXPECT_EQ(window->procedure()->phase(), RunPhase::Inserting);
     const std::size_t resumed_at = samples.size();
-    QTRY_VERIFY_WITH_TIMEOUT(samples.size() > resumed_at + 100 && samples.back().nu_mm_s > 0.0, 10000);
+    QTRY_VERIFY_WITH_TIMEOUT(samples.size() > resumed_at + 100 && samples.back().nu_mm_s > 0.0,
+                             10000);
 }
 
 }  // namespace

@@ -1,18 +1,18 @@
+#include <gtest/gtest.h>
 #include <QApplication>
 #include <QMessageBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
-#include <QToolButton>
 #include <QTest>
-#include <gtest/gtest.h>
+#include <QToolButton>
 
 #include "app/console/main_window.h"
 #include "app/sim/closed_loop_simulation.h"
-#include "widgets/review/review_window.h"
 #include "core/common/angles.h"
 #include "core/common/version.h"
 #include "tests/support/gui_helpers.h"
 #include "tests/support/sample_scenario.h"
+#include "widgets/review/review_window.h"
 
 namespace needlesteer::console {
 namespace {
@@ -21,7 +21,7 @@ using test::click;
 using test::drag;
 
 class MainWindowTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         QStandardPaths::setTestModeEnabled(true);  // QSettings away from the user's own
         window = std::make_unique<MainWindow>();
@@ -43,7 +43,9 @@ protected:
     widgets::PlaneView* view() const { return window->planeView(); }
     QPoint at(double x, double y) const { return view()->widgetPoint({x, y}); }
     const Scenario& scenario() const { return window->document()->scenario(); }
-    void key(int k, Qt::KeyboardModifiers m = Qt::NoModifier) { QTest::keyClick(view(), static_cast<Qt::Key>(k), m); }
+    void key(int k, Qt::KeyboardModifiers m = Qt::NoModifier) {
+        QTest::keyClick(view(), static_cast<Qt::Key>(k), m);
+    }
 
     std::unique_ptr<MainWindow> window;
 };
@@ -75,7 +77,8 @@ TEST_F(MainWindowTest, OpenSessionReviewsARecordedInsertionAndRefusesOtherFiles)
         }
         return n;
     };
-    EXPECT_FALSE(window->openSessionFile(QStringLiteral(NEEDLESTEER_TEST_RESOURCES "/console/truncated.json")));
+    EXPECT_FALSE(window->openSessionFile(
+        QStringLiteral(NEEDLESTEER_TEST_RESOURCES "/console/truncated.json")));
     EXPECT_TRUE(window->noticeBanner()->text().contains(QStringLiteral("Cannot open the session")))
         << window->noticeBanner()->text().toStdString();
     EXPECT_EQ(reviews(), 0);
@@ -91,9 +94,10 @@ TEST_F(MainWindowTest, OpenSessionReviewsARecordedInsertionAndRefusesOtherFiles)
 
 TEST_F(MainWindowTest, OpeningAMalformedScenarioShowsTheErrorAndChangesNothing) {
     const Scenario before = scenario();
-    for (const char* name : {"unknown-key.json", "negative-radius.json", "truncated.json",
-                             "does-not-exist.json"}) {
-        const QString path = QStringLiteral(NEEDLESTEER_TEST_RESOURCES "/console/") + QString::fromLatin1(name);
+    for (const char* name :
+         {"unknown-key.json", "negative-radius.json", "truncated.json", "does-not-exist.json"}) {
+        const QString path =
+            QStringLiteral(NEEDLESTEER_TEST_RESOURCES "/console/") + QString::fromLatin1(name);
         EXPECT_FALSE(window->openScenarioFile(path)) << name;
         EXPECT_TRUE(scenario() == before) << name;
         EXPECT_EQ(window->document()->undoStack()->count(), 0);
@@ -106,7 +110,8 @@ TEST_F(MainWindowTest, OpeningAMalformedScenarioShowsTheErrorAndChangesNothing) 
                 << box->informativeText().toStdString();
         }
         if (QString::fromLatin1(name) == QLatin1String("negative-radius.json")) {
-            EXPECT_TRUE(box->informativeText().contains(QStringLiteral("obstacles[0].circle.radius")))
+            EXPECT_TRUE(
+                box->informativeText().contains(QStringLiteral("obstacles[0].circle.radius")))
                 << box->informativeText().toStdString();
         }
         delete box;
@@ -191,7 +196,8 @@ TEST_F(MainWindowTest, DrawAScenarioThenPlanEnablesStart) {
     EXPECT_FALSE(plan->path.empty());
     EXPECT_GT(plan->schedule.count, 0);
     const Configuration end = plan->path.back().end();
-    EXPECT_LE((end.position - scenario().target.position).norm(), scenario().target.radius_mm + 1e-6);
+    EXPECT_LE((end.position - scenario().target.position).norm(),
+              scenario().target.radius_mm + 1e-6);
     EXPECT_FALSE(view()->overlays().current_path.empty());
     EXPECT_TRUE(window->action("start")->isEnabled());
     EXPECT_EQ(window->procedurePanel()->valueText("phase"), "READY");

@@ -2,9 +2,9 @@
 #include <chrono>
 #include <thread>
 
+#include <gtest/gtest.h>
 #include <QSignalSpy>
 #include <QTest>
-#include <gtest/gtest.h>
 
 #include "app/console/planner_worker.h"
 
@@ -21,7 +21,7 @@ struct Probe {
 };
 
 class ProbeBackend : public PlanningBackend {
-public:
+  public:
     explicit ProbeBackend(Probe* probe) : probe_(probe) {}
     PlanOutcome plan(const PlanRequest& request, const std::atomic<bool>& cancel) override {
         probe_->calls++;
@@ -43,7 +43,7 @@ public:
         return out;
     }
 
-private:
+  private:
     Probe* probe_;
 };
 

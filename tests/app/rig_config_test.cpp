@@ -101,7 +101,8 @@ TEST(RigConfig, EveryErrorNamesItsKeyPath) {
     EXPECT_EQ(errorPath("{" + f + R"(, "insertion_pid": {"lateral": {"kp": -1}}})"),
               "insertion_pid.lateral.kp");
     EXPECT_EQ(errorPath("{" + f + R"(, "insertion_pid": {"nu": {}}})"), "insertion_pid.nu");
-    EXPECT_EQ(errorPath("{" + f + R"(, "duty_cycle": {"delta_s_mm": 0}})"), "duty_cycle.delta_s_mm");
+    EXPECT_EQ(errorPath("{" + f + R"(, "duty_cycle": {"delta_s_mm": 0}})"),
+              "duty_cycle.delta_s_mm");
     EXPECT_EQ(errorPath("{" + f + R"(, "control_loop": {"rate_hz": 10}})"), "control_loop.rate_hz");
     EXPECT_EQ(errorPath("{" + f + R"(, "limits": []})"), "limits");
     EXPECT_EQ(errorPath("{" + f + R"(, "duty_cycle": {"omega_ref_deg_s": 720}})"),
@@ -114,8 +115,9 @@ TEST(RigConfig, EveryErrorNamesItsKeyPath) {
 TEST(RigConfig, MessagesSayWhatWasExpectedAndWhatCameInstead) {
     const std::string text =
         errorText(R"({"format": "needlesteer.rig/1", "control_loop": {"rate_hz": 10}})");
-    EXPECT_NE(text.find("test.json: control_loop.rate_hz: expected a number in [50, 10000], got 10"),
-              std::string::npos)
+    EXPECT_NE(
+        text.find("test.json: control_loop.rate_hz: expected a number in [50, 10000], got 10"),
+        std::string::npos)
         << text;
     EXPECT_NE(errorText("{not json").find("not valid JSON"), std::string::npos);
     EXPECT_NE(errorText("[1, 2]").find("expected an object"), std::string::npos);

@@ -21,11 +21,20 @@ RunState reach(RunPhase phase) {
     }
     s.start();
     switch (phase) {
-        case RunPhase::Paused: s.pause(); break;
-        case RunPhase::Stopped: s.stop(); break;
-        case RunPhase::Faulted: s.fault(); break;
-        case RunPhase::Done: s.finished(); break;
-        default: break;
+        case RunPhase::Paused:
+            s.pause();
+            break;
+        case RunPhase::Stopped:
+            s.stop();
+            break;
+        case RunPhase::Faulted:
+            s.fault();
+            break;
+        case RunPhase::Done:
+            s.finished();
+            break;
+        default:
+            break;
     }
     return s;
 }
@@ -51,8 +60,7 @@ TEST(RunState, ActionsAllowedInEachPhase) {
         const RunState s = reach(row.phase);
         ASSERT_EQ(s.phase(), row.phase);
         for (int a = 0; a < 6; ++a) {
-            EXPECT_EQ(s.can(actions[a]), row.allowed[a])
-                << toString(row.phase) << " action " << a;
+            EXPECT_EQ(s.can(actions[a]), row.allowed[a]) << toString(row.phase) << " action " << a;
         }
     }
 }

@@ -80,11 +80,11 @@ TEST_F(TipPositionTest, ATipInsideASafetyMarginWarnsOnceAndGoesOn) {
     // the next tick comes on a loaded machine.
     const Eigen::Vector2d t = tip();
     const double rim = t.x() - 0.5 * margin;
-    ASSERT_TRUE(window->document()->addObstacle(
-        {"vessel-2", Polygon{{{rim - 5.0, t.y() - 10.0},
-                              {rim, t.y() - 10.0},
-                              {rim, t.y() + 80.0},
-                              {rim - 5.0, t.y() + 80.0}}}}));
+    ASSERT_TRUE(
+        window->document()->addObstacle({"vessel-2", Polygon{{{rim - 5.0, t.y() - 10.0},
+                                                              {rim, t.y() - 10.0},
+                                                              {rim, t.y() + 80.0},
+                                                              {rim - 5.0, t.y() + 80.0}}}}));
     const auto warnings = [&notices] {
         int n = 0;
         for (const QList<QVariant>& args : notices) {

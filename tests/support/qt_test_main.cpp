@@ -1,5 +1,5 @@
-#include <QApplication>
 #include <gtest/gtest.h>
+#include <QApplication>
 
 // GoogleTest main for widget and console tests: one QApplication for the whole binary.
 // The tests never need a real display: the offscreen platform is the default here, also

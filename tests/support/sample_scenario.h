@@ -24,6 +24,8 @@ inline Scenario sampleScenario() {
 }
 
 // Every field, so an undo that loses any of them is caught (core/scenario's operator==).
-inline bool sameScenario(const Scenario& a, const Scenario& b) { return a == b; }
+inline bool sameScenario(const Scenario& a, const Scenario& b) {
+    return a == b;
+}
 
 }  // namespace needlesteer::test

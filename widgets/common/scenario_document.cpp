@@ -14,7 +14,7 @@ namespace {
 // One undoable edit: the scenario before and after. Scenarios are a few hundred bytes of
 // shapes, so whole copies keep undo exact (every field restored) at no real cost.
 class ScenarioEditCommand : public QUndoCommand {
-public:
+  public:
     ScenarioEditCommand(ScenarioDocument* document, Scenario before, Scenario after,
                         ScenarioPart part, const QString& text, int merge_key)
         : QUndoCommand(text),
@@ -38,7 +38,7 @@ public:
         return true;
     }
 
-private:
+  private:
     ScenarioDocument* document_;
     Scenario before_;
     Scenario after_;
@@ -48,7 +48,9 @@ private:
 
 }  // namespace
 
-bool isFinite(const Eigen::Vector2d& p) { return std::isfinite(p.x()) && std::isfinite(p.y()); }
+bool isFinite(const Eigen::Vector2d& p) {
+    return std::isfinite(p.x()) && std::isfinite(p.y());
+}
 
 QString shapeProblem(const Polygon& polygon) {
     // core/geometry's definition of a simple polygon, the one the scenario loader applies.
@@ -171,8 +173,7 @@ bool ScenarioDocument::replaceObstacle(int index, const Obstacle& obstacle, cons
     Scenario after = scenario_;
     after.obstacles[static_cast<std::size_t>(index)] = obstacle;
     return push(after, ScenarioPart::Obstacles,
-                tr("%1 obstacle '%2'").arg(what, QString::fromStdString(obstacle.id)),
-                merge_key);
+                tr("%1 obstacle '%2'").arg(what, QString::fromStdString(obstacle.id)), merge_key);
 }
 
 bool ScenarioDocument::removeObstacle(int index) {
@@ -199,10 +200,10 @@ bool ScenarioDocument::setEntry(const Configuration& entry, const QString& what,
 }
 
 bool ScenarioDocument::setTarget(const Target& target, const QString& what, int merge_key) {
-    if (!isFinite(target.position) || !std::isfinite(target.radius_mm) ||
-        target.radius_mm <= 0.0) {
-        return refuse(tr("Target not changed: it needs a finite position and a radius above "
-                         "0 mm."));
+    if (!isFinite(target.position) || !std::isfinite(target.radius_mm) || target.radius_mm <= 0.0) {
+        return refuse(
+            tr("Target not changed: it needs a finite position and a radius above "
+               "0 mm."));
     }
     if (target == scenario_.target) {
         return true;
@@ -221,21 +222,22 @@ bool ScenarioDocument::setSafetyMargin(double margin_mm) {
     }
     Scenario after = scenario_;
     after.safety_margin_mm = margin_mm;
-    return push(after, ScenarioPart::Margin, tr("Set safety margin to %1 mm").arg(margin_mm),
-                -1);
+    return push(after, ScenarioPart::Margin, tr("Set safety margin to %1 mm").arg(margin_mm), -1);
 }
 
 bool ScenarioDocument::setNeedleCurvature(double kappa_max_per_mm) {
     if (!std::isfinite(kappa_max_per_mm) || kappa_max_per_mm <= 0.0) {
-        return refuse(tr("Needle curvature not changed: kappa_max must be a positive number of 1/mm."));
+        return refuse(
+            tr("Needle curvature not changed: kappa_max must be a positive number of 1/mm."));
     }
     if (kappa_max_per_mm == scenario_.needle.kappa_max_per_mm) {
         return true;
     }
     Scenario after = scenario_;
     after.needle.kappa_max_per_mm = kappa_max_per_mm;
-    return push(after, ScenarioPart::Needle,
-                tr("Set the needle's natural curvature to %1 1/mm").arg(kappa_max_per_mm, 0, 'g', 4), -1);
+    return push(
+        after, ScenarioPart::Needle,
+        tr("Set the needle's natural curvature to %1 1/mm").arg(kappa_max_per_mm, 0, 'g', 4), -1);
 }
 
 }  // namespace needlesteer::widgets

@@ -19,7 +19,7 @@ enum class ScenarioPart { Workspace, Obstacles, Entry, Target, Margin, Needle, W
 class ScenarioDocument : public QObject {
     Q_OBJECT
 
-public:
+  public:
     explicit ScenarioDocument(QObject* parent = nullptr);
 
     const Scenario& scenario() const { return scenario_; }
@@ -57,11 +57,11 @@ public:
     // Applies a state without recording it: the undo commands' only way in.
     void applyState(const Scenario& scenario, ScenarioPart part);
 
-signals:
+  signals:
     // After every change: edit, undo, redo or reset (then part == Whole).
     void changed(needlesteer::widgets::ScenarioPart part);
 
-private:
+  private:
     bool push(const Scenario& after, ScenarioPart part, const QString& text, int merge_key);
     bool refuse(const QString& why);
 

@@ -14,7 +14,7 @@ namespace needlesteer::widgets {
 // merged pairwise: the whole history is rewritten only then (log2 times over a run), and
 // between rewrites a plot appends the new points only.
 class DecimatedSeries {
-public:
+  public:
     // 800 points (400 min/max buckets) is about two per pixel of a docked plot: Qt Charts
     // strokes every point of a series on each repaint, so more only costs time (at 3000,
     // six series stalled the GUI for seconds at 10x simulated time).
@@ -33,7 +33,7 @@ public:
     bool valueRange(double& low, double& high) const;
     double lastTime() const { return last_t_; }
 
-private:
+  private:
     struct Bucket {
         double t_min = 0.0, v_min = 0.0;
         double t_max = 0.0, v_max = 0.0;

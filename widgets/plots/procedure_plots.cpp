@@ -31,7 +31,9 @@ void DutyCyclePlot::addTelemetry(const TelemetrySample& sample) {
     add(kOmega, sample.t_s, std::abs(radToDeg(sample.omega_rad_s)));
 }
 
-void DutyCyclePlot::addCorrection(double t_s) { addMarker(t_s, tr("tip correction")); }
+void DutyCyclePlot::addCorrection(double t_s) {
+    addMarker(t_s, tr("tip correction"));
+}
 
 InsertionErrorPlots::InsertionErrorPlots(QWidget* parent) : QWidget(parent) {
     auto* layout = new QVBoxLayout(this);

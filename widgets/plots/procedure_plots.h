@@ -14,7 +14,7 @@ namespace needlesteer::widgets {
 class DutyCyclePlot : public StripChart {
     Q_OBJECT
 
-public:
+  public:
     explicit DutyCyclePlot(QWidget* parent = nullptr);
 
     void setOmegaRef(double omega_ref_deg_s);  // scales the omega axis
@@ -30,7 +30,7 @@ public:
 class InsertionErrorPlots : public QWidget {
     Q_OBJECT
 
-public:
+  public:
     explicit InsertionErrorPlots(QWidget* parent = nullptr);
 
     void addTelemetry(const TelemetrySample& sample);
@@ -38,7 +38,7 @@ public:
     void clear();
     const StripChart* strip(int i) const { return strips_[static_cast<std::size_t>(i)]; }
 
-private:
+  private:
     std::array<StripChart*, 4> strips_{};
 };
 

@@ -133,7 +133,9 @@ void StripChart::setLabelFormat(Axis axis, const QString& format) {
     }
 }
 
-void StripChart::setMinimumSpan(Axis axis, double span) { axisState(axis).min_span = span; }
+void StripChart::setMinimumSpan(Axis axis, double span) {
+    axisState(axis).min_span = span;
+}
 
 void StripChart::add(int series, double t_s, double value) {
     if (series < 0 || series >= static_cast<int>(lines_.size())) {

@@ -17,7 +17,7 @@ namespace needlesteer::widgets {
 class StripChart : public QtCharts::QChartView {
     Q_OBJECT
 
-public:
+  public:
     enum class Axis { Left, Right };
 
     StripChart(const QString& title, const QString& left_label, QWidget* parent = nullptr);
@@ -43,7 +43,7 @@ public:
     int markerCount() const { return static_cast<int>(markers_.size()); }
     double timeAxisMax() const { return time_axis_->max(); }
 
-private:
+  private:
     struct Line {
         DecimatedSeries data;
         QtCharts::QLineSeries* series = nullptr;

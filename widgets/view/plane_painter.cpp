@@ -132,7 +132,8 @@ void drawObstacles(QPainter& p, const ViewTransform& t, const PlaneGeometry& g,
         }
         if (t.toPixels(10.0) > 24.0) {
             p.setPen(style::hudText());
-            p.drawText(shape.boundingRect(), Qt::AlignCenter, QString::fromStdString(s.obstacles[i].id));
+            p.drawText(shape.boundingRect(), Qt::AlignCenter,
+                       QString::fromStdString(s.obstacles[i].id));
         }
     }
 }
@@ -159,8 +160,8 @@ void drawPlans(QPainter& p, const ViewTransform& t, const PlaneScene& scene) {
     }
     if (o.current_path.size() >= 2) {
         drawHaloPolyline(p, toWidget(t, o.current_path),
-                         o.current_path_reaches_target ? style::plan() : style::planInvalid(),
-                         2.6, o.current_path_reaches_target ? Qt::SolidLine : Qt::DashLine);
+                         o.current_path_reaches_target ? style::plan() : style::planInvalid(), 2.6,
+                         o.current_path_reaches_target ? Qt::SolidLine : Qt::DashLine);
     }
 }
 
@@ -281,7 +282,8 @@ void drawHud(QPainter& p, const ViewTransform& t, const QSize& size, const Plane
     }
     const double bar_px = t.toPixels(bar_mm);
     const QPointF origin(16, size.height() - 18);
-    drawHudBox(p, QRectF(origin.x() - 8, origin.y() - fm.height() - 10, bar_px + 16, fm.height() + 22),
+    drawHudBox(p,
+               QRectF(origin.x() - 8, origin.y() - fm.height() - 10, bar_px + 16, fm.height() + 22),
                QString(), 0);
     p.setPen(QPen(style::hudText(), 2.0));
     p.drawLine(origin, origin + QPointF(bar_px, 0));
@@ -294,8 +296,9 @@ void drawHud(QPainter& p, const ViewTransform& t, const QSize& size, const Plane
                                  .arg(scene.cursor_mm->x(), 0, 'f', 1)
                                  .arg(scene.cursor_mm->y(), 0, 'f', 1);
         const double w = fm.horizontalAdvance(text) + 18;
-        drawHudBox(p, QRectF(size.width() - w - 10, size.height() - fm.height() - 20, w, fm.height() + 10),
-                   text, Qt::AlignVCenter | Qt::AlignLeft);
+        drawHudBox(
+            p, QRectF(size.width() - w - 10, size.height() - fm.height() - 20, w, fm.height() + 10),
+            text, Qt::AlignVCenter | Qt::AlignLeft);
     }
 }
 

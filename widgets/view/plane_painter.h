@@ -52,7 +52,7 @@ struct PlaneScene {
     bool show_grid = true;
     PlaneSelection selection;
     GesturePreview gesture;
-    QString hint;                             // the active tool's instruction
+    QString hint;                              // the active tool's instruction
     std::optional<Eigen::Vector2d> cursor_mm;  // shown in the corner
 };
 

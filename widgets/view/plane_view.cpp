@@ -287,16 +287,33 @@ void PlaneView::keyPressEvent(QKeyEvent* event) {
             }
             return;
         case Qt::Key_Return:
-        case Qt::Key_Enter: closePolygon(); return;
-        case Qt::Key_Left: nudgeSelection({-step, 0.0}); return;
-        case Qt::Key_Right: nudgeSelection({step, 0.0}); return;
-        case Qt::Key_Up: nudgeSelection({0.0, -step}); return;
-        case Qt::Key_Down: nudgeSelection({0.0, step}); return;
+        case Qt::Key_Enter:
+            closePolygon();
+            return;
+        case Qt::Key_Left:
+            nudgeSelection({-step, 0.0});
+            return;
+        case Qt::Key_Right:
+            nudgeSelection({step, 0.0});
+            return;
+        case Qt::Key_Up:
+            nudgeSelection({0.0, -step});
+            return;
+        case Qt::Key_Down:
+            nudgeSelection({0.0, step});
+            return;
         case Qt::Key_Plus:
-        case Qt::Key_Equal: zoomBy(1.25); return;
-        case Qt::Key_Minus: zoomBy(1.0 / 1.25); return;
-        case Qt::Key_Home: fitToScene(); return;
-        default: QWidget::keyPressEvent(event);
+        case Qt::Key_Equal:
+            zoomBy(1.25);
+            return;
+        case Qt::Key_Minus:
+            zoomBy(1.0 / 1.25);
+            return;
+        case Qt::Key_Home:
+            fitToScene();
+            return;
+        default:
+            QWidget::keyPressEvent(event);
     }
 }
 

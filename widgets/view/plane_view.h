@@ -28,7 +28,7 @@ namespace needlesteer::widgets {
 class PlaneView : public QWidget {
     Q_OBJECT
 
-public:
+  public:
     static constexpr int kRepaintIntervalMs = 33;  // at most ~30 Hz from data
 
     explicit PlaneView(ScenarioDocument* document, QWidget* parent = nullptr);
@@ -79,7 +79,7 @@ public:
     int paintCount() const { return paint_count_; }
     double medianPaintMs() const;
 
-signals:
+  signals:
     // The operator gave the tip's position and orientation (tip correction tool).
     void tipCorrected(const needlesteer::Configuration& tip);
     void toolChanged(needlesteer::widgets::PlaneTool tool);
@@ -91,7 +91,7 @@ signals:
     void clicked(needlesteer::widgets::PlaneTool tool, const QString& action, double x_mm,
                  double y_mm);
 
-protected:
+  protected:
     void paintEvent(QPaintEvent* event) override;
     void mousePressEvent(QMouseEvent* event) override;
     void mouseMoveEvent(QMouseEvent* event) override;
@@ -103,7 +103,7 @@ protected:
     void showEvent(QShowEvent* event) override;
     void leaveEvent(QEvent* event) override;
 
-private:
+  private:
     // What a press in the Select tool grabbed.
     enum class Drag {
         None,
@@ -183,7 +183,8 @@ private:
         QPointF offset;
         QSize size;
         bool operator==(const GeometryKey& o) const {
-            return revision == o.revision && scale == o.scale && offset == o.offset && size == o.size;
+            return revision == o.revision && scale == o.scale && offset == o.offset &&
+                   size == o.size;
         }
     };
     const PlaneGeometry& geometry(const QSize& size) const;

@@ -14,11 +14,13 @@ namespace needlesteer::widgets {
 
 namespace {
 
-constexpr double kGrabPx = 9.0;      // how close a press must be to grab a point
-constexpr double kRimPx = 5.0;       // how close to a circle's rim to resize it
+constexpr double kGrabPx = 9.0;       // how close a press must be to grab a point
+constexpr double kRimPx = 5.0;        // how close to a circle's rim to resize it
 constexpr double kClickMovePx = 4.0;  // below this a press and release is a click
 
-double distance(const QPointF& a, const QPointF& b) { return std::hypot(a.x() - b.x(), a.y() - b.y()); }
+double distance(const QPointF& a, const QPointF& b) {
+    return std::hypot(a.x() - b.x(), a.y() - b.y());
+}
 
 void translate(Obstacle& obstacle, const Eigen::Vector2d& delta) {
     if (auto* c = std::get_if<Circle>(&obstacle.shape)) {
@@ -37,7 +39,9 @@ Workspace dragRectCorner(const Workspace& w, int i, const Eigen::Vector2d& p) {
                            std::max(p.x(), opposite.x()), std::max(p.y(), opposite.y()));
 }
 
-double angleOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
+double angleOf(const Eigen::Vector2d& v) {
+    return std::atan2(v.y(), v.x());
+}
 
 }  // namespace
 
@@ -150,15 +154,20 @@ void PlaneView::mousePressEvent(QMouseEvent* event) {
             const Hit hit = hitTest(px);
             switch (hit.drag) {
                 case Drag::MoveEntry:
-                case Drag::TurnEntry: selection_ = {PlaneSelection::Kind::Entry, -1}; break;
+                case Drag::TurnEntry:
+                    selection_ = {PlaneSelection::Kind::Entry, -1};
+                    break;
                 case Drag::MoveTarget:
-                case Drag::ResizeTarget: selection_ = {PlaneSelection::Kind::Target, -1}; break;
+                case Drag::ResizeTarget:
+                    selection_ = {PlaneSelection::Kind::Target, -1};
+                    break;
                 case Drag::MoveObstacle:
                 case Drag::ResizeCircle:
                 case Drag::MoveObstacleVertex:
                     selection_ = {PlaneSelection::Kind::Obstacle, hit.index};
                     break;
-                default: selection_ = PlaneSelection{};
+                default:
+                    selection_ = PlaneSelection{};
             }
             if (hit.drag == Drag::None) {
                 beginDrag(Drag::Pan, px);  // dragging empty space pans
@@ -174,8 +183,12 @@ void PlaneView::mousePressEvent(QMouseEvent* event) {
             setCursor(Qt::ClosedHandCursor);
             action = dragName(drag_.kind);
             break;
-        case PlaneTool::WorkspaceRect: beginDrag(Drag::DrawRect, px); break;
-        case PlaneTool::CircleObstacle: beginDrag(Drag::DrawCircle, px); break;
+        case PlaneTool::WorkspaceRect:
+            beginDrag(Drag::DrawRect, px);
+            break;
+        case PlaneTool::CircleObstacle:
+            beginDrag(Drag::DrawCircle, px);
+            break;
         case PlaneTool::Entry:
             if (entry_locked_) {
                 refuse(tr("The entry point cannot move during an insertion."));
@@ -184,8 +197,12 @@ void PlaneView::mousePressEvent(QMouseEvent* event) {
             }
             beginDrag(Drag::PlaceEntry, px);
             break;
-        case PlaneTool::Target: beginDrag(Drag::PlaceTarget, px); break;
-        case PlaneTool::TipCorrection: beginDrag(Drag::PlaceTip, px); break;
+        case PlaneTool::Target:
+            beginDrag(Drag::PlaceTarget, px);
+            break;
+        case PlaneTool::TipCorrection:
+            beginDrag(Drag::PlaceTip, px);
+            break;
         case PlaneTool::WorkspacePolygon:
         case PlaneTool::PolygonObstacle:
             action = gesture_.polygon.empty() ? tr("first corner") : tr("add corner");
@@ -199,21 +216,36 @@ void PlaneView::mousePressEvent(QMouseEvent* event) {
 
 QString PlaneView::dragName(Drag kind) {
     switch (kind) {
-        case Drag::None: return tr("nothing");
-        case Drag::Pan: return tr("pan");
-        case Drag::DrawRect: return tr("draw workspace");
-        case Drag::DrawCircle: return tr("draw obstacle");
-        case Drag::PlaceEntry: return tr("place entry");
-        case Drag::PlaceTarget: return tr("place target");
-        case Drag::PlaceTip: return tr("place tip");
-        case Drag::MoveEntry: return tr("move entry");
-        case Drag::TurnEntry: return tr("turn entry");
-        case Drag::MoveTarget: return tr("move target");
-        case Drag::ResizeTarget: return tr("resize target");
-        case Drag::MoveObstacle: return tr("move obstacle");
-        case Drag::ResizeCircle: return tr("resize obstacle");
-        case Drag::MoveObstacleVertex: return tr("move obstacle corner");
-        case Drag::MoveWorkspaceVertex: return tr("move workspace corner");
+        case Drag::None:
+            return tr("nothing");
+        case Drag::Pan:
+            return tr("pan");
+        case Drag::DrawRect:
+            return tr("draw workspace");
+        case Drag::DrawCircle:
+            return tr("draw obstacle");
+        case Drag::PlaceEntry:
+            return tr("place entry");
+        case Drag::PlaceTarget:
+            return tr("place target");
+        case Drag::PlaceTip:
+            return tr("place tip");
+        case Drag::MoveEntry:
+            return tr("move entry");
+        case Drag::TurnEntry:
+            return tr("turn entry");
+        case Drag::MoveTarget:
+            return tr("move target");
+        case Drag::ResizeTarget:
+            return tr("resize target");
+        case Drag::MoveObstacle:
+            return tr("move obstacle");
+        case Drag::ResizeCircle:
+            return tr("resize obstacle");
+        case Drag::MoveObstacleVertex:
+            return tr("move obstacle corner");
+        case Drag::MoveWorkspaceVertex:
+            return tr("move workspace corner");
     }
     return tr("press");
 }
@@ -269,14 +301,13 @@ void PlaneView::previewDrag(const QPointF& px) {
     const Eigen::Vector2d delta = p - drag_.press_mm;
     switch (drag_.kind) {
         case Drag::DrawRect:
-            s.workspace = Workspace::rect(std::min(p.x(), drag_.press_mm.x()),
-                                          std::min(p.y(), drag_.press_mm.y()),
-                                          std::max(p.x(), drag_.press_mm.x()),
-                                          std::max(p.y(), drag_.press_mm.y()));
+            s.workspace = Workspace::rect(
+                std::min(p.x(), drag_.press_mm.x()), std::min(p.y(), drag_.press_mm.y()),
+                std::max(p.x(), drag_.press_mm.x()), std::max(p.y(), drag_.press_mm.y()));
             break;
         case Drag::DrawCircle:
-            s.obstacles.push_back(
-                {document_->freshObstacleId(), Circle{drag_.press_mm, (p - drag_.press_mm).norm()}});
+            s.obstacles.push_back({document_->freshObstacleId(),
+                                   Circle{drag_.press_mm, (p - drag_.press_mm).norm()}});
             break;
         case Drag::PlaceEntry:
             s.entry.position = drag_.press_mm;
@@ -305,9 +336,15 @@ void PlaneView::previewDrag(const QPointF& px) {
             gesture_.tip = tip;
             return;  // a tip correction does not edit the scenario
         }
-        case Drag::MoveEntry: s.entry.position += delta; break;
-        case Drag::TurnEntry: s.entry.angle_rad = snapAngle(angleOf(p - s.entry.position)); break;
-        case Drag::MoveTarget: s.target.position += delta; break;
+        case Drag::MoveEntry:
+            s.entry.position += delta;
+            break;
+        case Drag::TurnEntry:
+            s.entry.angle_rad = snapAngle(angleOf(p - s.entry.position));
+            break;
+        case Drag::MoveTarget:
+            s.target.position += delta;
+            break;
         case Drag::ResizeTarget:
             s.target.radius_mm = std::max((p - s.target.position).norm(), 0.1);
             break;
@@ -331,7 +368,8 @@ void PlaneView::previewDrag(const QPointF& px) {
             }
             break;
         case Drag::None:
-        case Drag::Pan: return;
+        case Drag::Pan:
+            return;
     }
     preview_ = std::move(s);
     ++scenario_revision_;
@@ -357,9 +395,11 @@ void PlaneView::commitDrag(const QPointF&) {
     switch (drag_.kind) {
         case Drag::DrawRect: {
             const auto& v = preview_->workspace.polygon.vertices;
-            if (!moved || std::abs(v[2].x() - v[0].x()) < 2.0 || std::abs(v[2].y() - v[0].y()) < 2.0) {
-                refuse(tr("Workspace not drawn: drag from one corner to the opposite corner "
-                          "(at least 2 mm each way)."));
+            if (!moved || std::abs(v[2].x() - v[0].x()) < 2.0 ||
+                std::abs(v[2].y() - v[0].y()) < 2.0) {
+                refuse(
+                    tr("Workspace not drawn: drag from one corner to the opposite corner "
+                       "(at least 2 mm each way)."));
                 return;
             }
             ok = document_->setWorkspace(preview_->workspace);
@@ -368,15 +408,20 @@ void PlaneView::commitDrag(const QPointF&) {
         case Drag::DrawCircle: {
             const Obstacle& added = preview_->obstacles.back();
             if (!moved || std::get<Circle>(added.shape).radius < 0.5) {
-                refuse(tr("Obstacle not added: press at its centre and drag out a radius of at "
-                          "least 0.5 mm."));
+                refuse(
+                    tr("Obstacle not added: press at its centre and drag out a radius of at "
+                       "least 0.5 mm."));
                 return;
             }
             ok = document_->addObstacle(added);
             break;
         }
-        case Drag::PlaceEntry: ok = document_->setEntry(preview_->entry, tr("Set entry point")); break;
-        case Drag::PlaceTarget: ok = document_->setTarget(preview_->target, tr("Set target")); break;
+        case Drag::PlaceEntry:
+            ok = document_->setEntry(preview_->entry, tr("Set entry point"));
+            break;
+        case Drag::PlaceTarget:
+            ok = document_->setTarget(preview_->target, tr("Set target"));
+            break;
         case Drag::PlaceTip:
             if (gesture_.tip) {
                 emit tipCorrected(*gesture_.tip);
@@ -408,7 +453,8 @@ void PlaneView::commitDrag(const QPointF&) {
             ok = !moved || document_->setWorkspace(preview_->workspace);
             break;
         case Drag::None:
-        case Drag::Pan: break;
+        case Drag::Pan:
+            break;
     }
     if (!ok) {
         refuse(document_->lastError());
@@ -477,7 +523,8 @@ void PlaneView::nudgeSelection(const Eigen::Vector2d& delta_mm) {
             ok = document_->setEntry(e, tr("Move entry point"), 9001);
             break;
         }
-        case PlaneSelection::Kind::None: return;
+        case PlaneSelection::Kind::None:
+            return;
     }
     if (!ok) {
         refuse(document_->lastError());
@@ -501,13 +548,22 @@ void PlaneView::updateCursor(const QPointF& px) {
     switch (hitTest(px).drag) {
         case Drag::MoveEntry:
         case Drag::MoveTarget:
-        case Drag::MoveObstacle: setCursor(Qt::SizeAllCursor); break;
-        case Drag::TurnEntry: setCursor(Qt::CrossCursor); break;
+        case Drag::MoveObstacle:
+            setCursor(Qt::SizeAllCursor);
+            break;
+        case Drag::TurnEntry:
+            setCursor(Qt::CrossCursor);
+            break;
         case Drag::ResizeTarget:
-        case Drag::ResizeCircle: setCursor(Qt::SizeFDiagCursor); break;
+        case Drag::ResizeCircle:
+            setCursor(Qt::SizeFDiagCursor);
+            break;
         case Drag::MoveObstacleVertex:
-        case Drag::MoveWorkspaceVertex: setCursor(Qt::PointingHandCursor); break;
-        default: setCursor(Qt::ArrowCursor);
+        case Drag::MoveWorkspaceVertex:
+            setCursor(Qt::PointingHandCursor);
+            break;
+        default:
+            setCursor(Qt::ArrowCursor);
     }
 }
 

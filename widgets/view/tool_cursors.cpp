@@ -46,15 +46,22 @@ QCursor crosshair(const QColor& colour, char badge) {
 QCursor toolCursor(PlaneTool tool) {
     namespace style = overlay_style;
     switch (tool) {
-        case PlaneTool::Select: return QCursor(Qt::ArrowCursor);
-        case PlaneTool::Pan: return QCursor(Qt::OpenHandCursor);
+        case PlaneTool::Select:
+            return QCursor(Qt::ArrowCursor);
+        case PlaneTool::Pan:
+            return QCursor(Qt::OpenHandCursor);
         case PlaneTool::WorkspaceRect:
-        case PlaneTool::WorkspacePolygon: return crosshair(style::workspace(), 'W');
+        case PlaneTool::WorkspacePolygon:
+            return crosshair(style::workspace(), 'W');
         case PlaneTool::CircleObstacle:
-        case PlaneTool::PolygonObstacle: return crosshair(style::obstacleEdge(), 'O');
-        case PlaneTool::Entry: return crosshair(style::entry(), 'E');
-        case PlaneTool::Target: return crosshair(style::target(), 'T');
-        case PlaneTool::TipCorrection: return crosshair(style::measuredTip(), 0);
+        case PlaneTool::PolygonObstacle:
+            return crosshair(style::obstacleEdge(), 'O');
+        case PlaneTool::Entry:
+            return crosshair(style::entry(), 'E');
+        case PlaneTool::Target:
+            return crosshair(style::target(), 'T');
+        case PlaneTool::TipCorrection:
+            return crosshair(style::measuredTip(), 0);
     }
     return QCursor(Qt::ArrowCursor);
 }

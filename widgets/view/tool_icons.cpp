@@ -36,7 +36,8 @@ void drawGlyph(QPainter& p, PlaneTool tool) {
             p.setPen(QPen(ink, 2.0, Qt::SolidLine, Qt::RoundCap));
             p.drawLine(QPointF(12, 4), QPointF(12, 20));
             p.drawLine(QPointF(4, 12), QPointF(20, 12));
-            for (const QPointF& d : {QPointF(0, -1), QPointF(0, 1), QPointF(-1, 0), QPointF(1, 0)}) {
+            for (const QPointF& d :
+                 {QPointF(0, -1), QPointF(0, 1), QPointF(-1, 0), QPointF(1, 0)}) {
                 const QPointF tip = QPointF(12, 12) + d * 8.5;
                 const QPointF n(-d.y(), d.x());
                 p.drawLine(tip, tip - d * 3 + n * 3);

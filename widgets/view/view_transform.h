@@ -13,7 +13,7 @@ namespace needlesteer::widgets {
 // Plane millimetres <-> widget pixels: a uniform scale and an offset (plane y down, like
 // the screen, so no flip). Zoom keeps the point under the cursor fixed.
 class ViewTransform {
-public:
+  public:
     static constexpr double kMinScale = 0.2;   // px per mm: a whole 5 m scene fits
     static constexpr double kMaxScale = 80.0;  // px per mm: 12 µm per pixel, enough
 
@@ -48,7 +48,7 @@ public:
         offset_ = centre_px - plane_rect.center() * scale_;
     }
 
-private:
+  private:
     double scale_ = 4.0;
     QPointF offset_{20.0, 20.0};
 };

@@ -93,7 +93,8 @@ TEST(ExportCommand, WritesCsvWithTheRightRowCountsAndAReadableMcap) {
     ScratchDir dir;
     const auto session = dir / "s.nsession.sqlite";
     writeSession(session, 777, true);
-    const CommandRun csv = run("export", {session.string(), "--csv", (dir / "out").string(), "--frames"});
+    const CommandRun csv =
+        run("export", {session.string(), "--csv", (dir / "out").string(), "--frames"});
     ASSERT_EQ(csv.status, 0) << csv.err;
     EXPECT_TRUE(csv.err.empty()) << csv.err;
     EXPECT_EQ(fileLines(dir / "out" / "telemetry.csv"), 778U);  // header + 777 samples

@@ -67,10 +67,10 @@ Calibrated calibrateOnDisk(const std::string& name) {
     c.board_png = c.dir / "board.png";
     cv::imwrite(c.board_png.string(), sim.grab().frame.image);
     c.calibration = c.dir / "calibration.json";
-    const CommandRun r = run("calibrate", {c.board_png.string(), "--board", "9x14", "--square-mm", "10",
-                                           "--origin", "10,10", "--px-per-mm", "4", "--size-mm",
-                                           "110,160", "--camera", "sim", "--out",
-                                           c.calibration.string()});
+    const CommandRun r =
+        run("calibrate", {c.board_png.string(), "--board", "9x14", "--square-mm", "10", "--origin",
+                          "10,10", "--px-per-mm", "4", "--size-mm", "110,160", "--camera", "sim",
+                          "--out", c.calibration.string()});
     EXPECT_EQ(r.status, 0) << r.err;
     return c;
 }
@@ -99,7 +99,8 @@ TEST(CalibrateCommand, CalibratesFromAChessboardImageAndWritesTheFile) {
     EXPECT_DOUBLE_EQ(file.px_per_mm, 4.0);
     EXPECT_EQ(file.rectified_size_mm, Eigen::Vector2d(110.0, 160.0));
 
-    const CommandRun text = run("calibrate", {c.board_png.string(), "--board", "9x14", "--square-mm", "10"});
+    const CommandRun text =
+        run("calibrate", {c.board_png.string(), "--board", "9x14", "--square-mm", "10"});
     EXPECT_EQ(text.status, 0);
     EXPECT_NE(text.out.find("resolution_mm_per_px: "), std::string::npos);
     EXPECT_NE(text.out.find("rms_error_mm: "), std::string::npos);
@@ -180,8 +181,8 @@ TEST(TrackCommand, TracksARecordedInsertionFrameByFrame) {
     }
     EXPECT_GE(found, static_cast<int>(lines.size()) - 4);  // the first 3 mm are not a needle yet
 
-    const CommandRun text = run("track", {frames.string(), "--calibration", c.calibration.string(),
-                                          "--entry", "40,5,90"});
+    const CommandRun text = run(
+        "track", {frames.string(), "--calibration", c.calibration.string(), "--entry", "40,5,90"});
     EXPECT_EQ(text.status, 0);
     EXPECT_NE(text.out.find("frame 0 t=0.000 s: no tip"), std::string::npos);
     EXPECT_NE(text.out.find(" mm, "), std::string::npos);
@@ -193,7 +194,8 @@ TEST(TrackCommand, RefusesBadCalibrationsAndInputsNamingTheFile) {
     fs::create_directories(frames);
     cv::imwrite((frames / "a.png").string(), cv::Mat(480, 640, CV_8UC3, cv::Scalar(100, 100, 100)));
 
-    CommandRun r = run("track", {frames.string(), "--calibration", c.calibration.string(), "--entry", "40,5,90"});
+    CommandRun r = run(
+        "track", {frames.string(), "--calibration", c.calibration.string(), "--entry", "40,5,90"});
     EXPECT_EQ(r.status, 2);
     EXPECT_TRUE(r.out.empty());
     EXPECT_NE(r.err.find(c.calibration.string() + ": the calibration was made for 1280x720"),

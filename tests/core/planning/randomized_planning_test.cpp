@@ -108,7 +108,8 @@ TEST(RandomizedPlanning, WalledOffTargetsAlwaysFailWithoutAPath) {
         p.obstacles.clear();
         const double w = p.workspace.polygon.vertices[2].x();
         const double y = 0.5 * (p.start.position.y() + p.target.position.y());
-        p.obstacles.push_back({"wall", Polygon{{{-1, y}, {w + 1, y}, {w + 1, y + 3}, {-1, y + 3}}}});
+        p.obstacles.push_back(
+            {"wall", Polygon{{{-1, y}, {w + 1, y}, {w + 1, y + 3}, {-1, y + 3}}}});
         const PlanResult r = ArcRrtPlanner().solve(p, TerminationCondition::iterationsOnly(500));
         EXPECT_FALSE(r.success) << "seed " << seed;
         EXPECT_EQ(r.reason, PlanFailure::iteration_limit) << "seed " << seed;

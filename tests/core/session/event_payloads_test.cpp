@@ -93,7 +93,8 @@ TEST(PlanPayload, OutOfRangeNumbersAreReadSafely) {
     ASSERT_EQ(a->schedule.count, 1);
     EXPECT_EQ(a->schedule.segments[0].direction, -1);
     EXPECT_FALSE(parsePlanPayload(R"({"arcs":[],"schedule":{"segments":[{"from_depth_mm":0,
-        "to_depth_mm":1,"duty_cycle":0.5,"direction":"left"}]}})").has_value());
+        "to_depth_mm":1,"duty_cycle":0.5,"direction":"left"}]}})")
+                     .has_value());
 }
 
 TEST(PlanPayload, AScheduleLongerThanTheCapacityIsCutNotOverrun) {
@@ -156,8 +157,7 @@ TEST(BeforeStart, AKeptEventMovesToTimeZeroAndSaysHowLongBefore) {
     const SessionEvent kept = beforeStart(logEvent(7.5, "info", "Opened x"), 4.25);
     EXPECT_EQ(kept.t_s, 0.0);
     EXPECT_EQ(kept.kind, EventKind::Log);
-    EXPECT_EQ(kept.payload_json,
-              R"({"before_start_s":4.25,"level":"info","message":"Opened x"})");
+    EXPECT_EQ(kept.payload_json, R"({"before_start_s":4.25,"level":"info","message":"Opened x"})");
     // A payload that is not an object (a newer writer's, say) is kept untouched.
     const SessionEvent odd = beforeStart(SessionEvent{2.0, EventKind::Unknown, "[1,2]"}, 1.0);
     EXPECT_EQ(odd.t_s, 0.0);

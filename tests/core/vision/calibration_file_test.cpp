@@ -109,13 +109,16 @@ TEST(CalibrationFile, NamesTheKeyThatIsWrong) {
     EXPECT_NE(errorOf(replaced("needlesteer.calibration/1", "needlesteer.calibration/9"))
                   .find("key 'format'"),
               std::string::npos);
-    EXPECT_NE(errorOf(replaced("\"views_used\"", "\"view_used\"")).find("key 'view_used': expected no such key"),
+    EXPECT_NE(errorOf(replaced("\"views_used\"", "\"view_used\""))
+                  .find("key 'view_used': expected no such key"),
               std::string::npos);
-    EXPECT_NE(errorOf(replaced("\"square_mm\": 10.0", "\"square_mm\": -1")).find("key 'board.square_mm'"),
-              std::string::npos);
+    EXPECT_NE(
+        errorOf(replaced("\"square_mm\": 10.0", "\"square_mm\": -1")).find("key 'board.square_mm'"),
+        std::string::npos);
     EXPECT_NE(errorOf(replaced("1280", "\"1280\"")).find("key 'camera.image_size'"),
               std::string::npos);
-    EXPECT_NE(errorOf(replaced("\"rms_error_mm\": 0.061,", "")).find("key 'rms_error_mm': expected this key to be present"),
+    EXPECT_NE(errorOf(replaced("\"rms_error_mm\": 0.061,", ""))
+                  .find("key 'rms_error_mm': expected this key to be present"),
               std::string::npos);
     // A singular homography is no rectification.
     CameraCalibration singular = sampleCalibration();

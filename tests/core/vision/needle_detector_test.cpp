@@ -21,7 +21,9 @@ Configuration entry() {
     return q;
 }
 
-double angleAt(double kappa, double depth) { return entry().angle_rad + kappa * depth; }
+double angleAt(double kappa, double depth) {
+    return entry().angle_rad + kappa * depth;
+}
 
 TEST(NeedleDetector, FindsTheTipOfACurvedNeedleThroughAShadow) {
     const NeedleDetector detector({}, kPxPerMm);
@@ -30,7 +32,8 @@ TEST(NeedleDetector, FindsTheTipOfACurvedNeedleThroughAShadow) {
             const auto needle = test::arc(entry().position, entry().angle_rad, kappa, depth);
             const cv::Mat img = test::rectifiedPhantom(needle, kPxPerMm, 3);
             const NeedleDetection d = detector.follow(img, entry(), kappa);
-            ASSERT_TRUE(d.found()) << toString(d.failure) << " kappa " << kappa << " depth " << depth;
+            ASSERT_TRUE(d.found())
+                << toString(d.failure) << " kappa " << kappa << " depth " << depth;
             EXPECT_LT((d.tip.position - needle.back()).norm(), 0.15)
                 << "kappa " << kappa << " depth " << depth;
             EXPECT_LT(std::abs(radToDeg(wrapAngle(d.tip.angle_rad - angleAt(kappa, depth)))), 1.0);
@@ -86,7 +89,8 @@ TEST(NeedleDetector, GivesNoTipWhenTheNeedleLeavesTheImage) {
     const NeedleDetector detector({}, kPxPerMm);
     // Down to y = 160 mm in a 150 mm tall image: the tip is out of view.
     const auto needle = test::arc(entry().position, entry().angle_rad, 0.0, 155.0);
-    const NeedleDetection d = detector.follow(test::rectifiedPhantom(needle, kPxPerMm, 6), entry(), 0.0);
+    const NeedleDetection d =
+        detector.follow(test::rectifiedPhantom(needle, kPxPerMm, 6), entry(), 0.0);
     EXPECT_EQ(d.failure, DetectionFailure::LeavesImage);
     EXPECT_FALSE(d.found());
 }

@@ -25,7 +25,8 @@ Eigen::Matrix3d tiltedPlaneToImage() {
     return h;
 }
 
-std::vector<cv::Point2f> projectBoard(const ChessboardSpec& spec, const Eigen::Matrix3d& plane_to_image,
+std::vector<cv::Point2f> projectBoard(const ChessboardSpec& spec,
+                                      const Eigen::Matrix3d& plane_to_image,
                                       const Eigen::Vector2d& origin, double angle_rad,
                                       double noise_px = 0.0, unsigned seed = 1) {
     std::mt19937 rng(seed);
@@ -46,14 +47,14 @@ TEST(PlaneCalibration, RecoversTheHomographyFromExactCorners) {
     const Eigen::Matrix3d h = tiltedPlaneToImage();
     PlaneCalibrationOptions options;
     options.board_origin_mm = {15.0, 20.0};
-    const PlaneCalibration c =
-        calibratePlane({projectBoard(spec, h, options.board_origin_mm, 0.0)}, spec, kImage, options);
+    const PlaneCalibration c = calibratePlane({projectBoard(spec, h, options.board_origin_mm, 0.0)},
+                                              spec, kImage, options);
     ASSERT_TRUE(c.accepted()) << c.reason;
     EXPECT_LT(c.rms_error_mm, 1e-4);
     EXPECT_EQ(c.views_used, 1);
     // Any image point maps to the plane point it came from.
-    for (const Eigen::Vector2d& plane : {Eigen::Vector2d(0, 0), Eigen::Vector2d(120, 90),
-                                        Eigen::Vector2d(60, 150)}) {
+    for (const Eigen::Vector2d& plane :
+         {Eigen::Vector2d(0, 0), Eigen::Vector2d(120, 90), Eigen::Vector2d(60, 150)}) {
         const Eigen::Vector2d back = apply(c.image_to_plane, apply(h, plane));
         EXPECT_LT((back - plane).norm(), 1e-3) << plane.transpose();
     }
@@ -131,21 +132,24 @@ TEST(PlaneCalibration, RefusesWithAReason) {
     EXPECT_EQ(tiny_board.refusal, CalibrationRefusal::TooFewCorners);
 
     // A board 1 mm wide in the image.
-    const PlaneCalibration small = calibratePlane(
-        {projectBoard(ChessboardSpec{9, 6, 0.3}, h, {0, 0}, 0.0)}, ChessboardSpec{9, 6, 0.3}, kImage);
+    const PlaneCalibration small =
+        calibratePlane({projectBoard(ChessboardSpec{9, 6, 0.3}, h, {0, 0}, 0.0)},
+                       ChessboardSpec{9, 6, 0.3}, kImage);
     EXPECT_EQ(small.refusal, CalibrationRefusal::Degenerate);
     EXPECT_NE(small.reason.find("too little of the image"), std::string::npos);
 
     // Seen edge-on: every row of corners on nearly one line.
     Eigen::Matrix3d edge_on = Eigen::Matrix3d::Identity();
     edge_on << 4.0, 3.9, 300.0, 0.0, 0.3, 100.0, 0.0, 0.0, 1.0;
-    const PlaneCalibration oblique = calibratePlane({projectBoard(spec, edge_on, {0, 0}, 0.0)}, spec, kImage);
+    const PlaneCalibration oblique =
+        calibratePlane({projectBoard(spec, edge_on, {0, 0}, 0.0)}, spec, kImage);
     EXPECT_EQ(oblique.refusal, CalibrationRefusal::Degenerate);
 
     // The plane's horizon crosses the image.
     Eigen::Matrix3d steep = tiltedPlaneToImage();
     steep(2, 1) = 0.008;
-    const PlaneCalibration horizon = calibratePlane({projectBoard(spec, steep, {0, 0}, 0.0)}, spec, kImage);
+    const PlaneCalibration horizon =
+        calibratePlane({projectBoard(spec, steep, {0, 0}, 0.0)}, spec, kImage);
     EXPECT_EQ(horizon.refusal, CalibrationRefusal::Degenerate);
     EXPECT_NE(horizon.reason.find("horizon"), std::string::npos);
 

@@ -96,12 +96,11 @@ inline void drawNeedle(cv::Mat& gray, const std::vector<Eigen::Vector2d>& centre
         x_max = std::max(x_max, p.x());
         y_max = std::max(y_max, p.y());
     }
-    const cv::Rect box =
-        cv::Rect(cv::Point(static_cast<int>(std::floor(x_min * px_per_mm)) - 2,
-                           static_cast<int>(std::floor(y_min * px_per_mm)) - 2),
-                 cv::Point(static_cast<int>(std::ceil(x_max * px_per_mm)) + 3,
-                           static_cast<int>(std::ceil(y_max * px_per_mm)) + 3)) &
-        cv::Rect(0, 0, gray.cols, gray.rows);
+    const cv::Rect box = cv::Rect(cv::Point(static_cast<int>(std::floor(x_min * px_per_mm)) - 2,
+                                            static_cast<int>(std::floor(y_min * px_per_mm)) - 2),
+                                  cv::Point(static_cast<int>(std::ceil(x_max * px_per_mm)) + 3,
+                                            static_cast<int>(std::ceil(y_max * px_per_mm)) + 3)) &
+                         cv::Rect(0, 0, gray.cols, gray.rows);
     if (box.area() <= 0) {
         return;
     }
@@ -109,8 +108,9 @@ inline void drawNeedle(cv::Mat& gray, const std::vector<Eigen::Vector2d>& centre
     // centre at plane (c + (q + 0.5) / k) / px_per_mm, i.e. fine pixel k c + q.
     std::vector<cv::Point> fine;
     for (const Eigen::Vector2d& p : outline) {
-        fine.emplace_back(static_cast<int>(std::lround((p.x() * px_per_mm - box.x) * k * 256.0 - 0.5 * 256.0)),
-                          static_cast<int>(std::lround((p.y() * px_per_mm - box.y) * k * 256.0 - 0.5 * 256.0)));
+        fine.emplace_back(
+            static_cast<int>(std::lround((p.x() * px_per_mm - box.x) * k * 256.0 - 0.5 * 256.0)),
+            static_cast<int>(std::lround((p.y() * px_per_mm - box.y) * k * 256.0 - 0.5 * 256.0)));
     }
     cv::Mat big = cv::Mat::zeros(box.height * k, box.width * k, CV_8UC1);
     cv::fillPoly(big, std::vector<std::vector<cv::Point>>{fine}, cv::Scalar(255), cv::LINE_8, 8);

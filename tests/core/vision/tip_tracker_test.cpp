@@ -48,8 +48,8 @@ TEST(TipTracker, TracksAnInsertionWithTheInsertionModelAsPrior) {
         EXPECT_EQ(e.state, TrackState::Tracking);
         EXPECT_GT(e.confidence, 0.5);
         position_error.push_back((e.tip.position - needle.back()).norm());
-        angle_error.push_back(
-            std::abs(radToDeg(wrapAngle(e.tip.angle_rad - (entry().angle_rad + kappa_true * depth)))));
+        angle_error.push_back(std::abs(
+            radToDeg(wrapAngle(e.tip.angle_rad - (entry().angle_rad + kappa_true * depth)))));
     }
     EXPECT_GE(found, 95);
     EXPECT_LT(percentile(position_error, 0.5), 0.1);
@@ -97,7 +97,8 @@ TEST(TipTracker, ReportsLostInsteadOfGuessingWhenTheNeedleDisappears) {
     }
     // When it comes back it is found again from the entry.
     const auto back = test::arc(entry().position, entry().angle_rad, 0.0, 30.0);
-    const TipEstimate again = tracker.update(test::rectifiedPhantom(back, kPxPerMm, 200), InsertionPrior{});
+    const TipEstimate again =
+        tracker.update(test::rectifiedPhantom(back, kPxPerMm, 200), InsertionPrior{});
     EXPECT_TRUE(again.found);
     EXPECT_EQ(again.state, TrackState::Tracking);
     EXPECT_LT((again.tip.position - back.back()).norm(), 0.2);
@@ -114,7 +115,8 @@ TEST(TipTracker, NeverReportsATipWithoutANeedleInView) {
     }
     // Nor when the tip is beyond the image's edge.
     const auto through = test::arc(entry().position, entry().angle_rad, 0.0, 160.0);
-    const TipEstimate e = tracker.update(test::rectifiedPhantom(through, kPxPerMm, 400), InsertionPrior{});
+    const TipEstimate e =
+        tracker.update(test::rectifiedPhantom(through, kPxPerMm, 400), InsertionPrior{});
     EXPECT_FALSE(e.found);
 }
 

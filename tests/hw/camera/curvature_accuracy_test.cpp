@@ -13,7 +13,8 @@ namespace {
 
 TEST(CurvatureAccuracy, FivePureInsertionsGiveKappaMaxWithinThreePercent) {
     SimulatedCamera camera({}, phantomSceneFor(test::phantomScenario()));
-    const test::CalibratedRig rig = test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
+    const test::CalibratedRig rig =
+        test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
     // The seed's needle-tissue pair: a natural curvature radius of about 250 mm.
     const double kappa_true = 0.004;
     const double entries_x[] = {30.0, 38.0, 46.0, 54.0, 62.0};

@@ -32,7 +32,8 @@ TEST(DeviceCamera, RefusesAnIndexWithoutACamera) {
         GTEST_SKIP() << "this machine has a /dev/video63";
     }
     const std::string message = openError({"63", {1280, 720}, 30.0});
-    EXPECT_NE(message.find("camera 63: no such camera (/dev/video63 does not exist"), std::string::npos)
+    EXPECT_NE(message.find("camera 63: no such camera (/dev/video63 does not exist"),
+              std::string::npos)
         << message;
 }
 

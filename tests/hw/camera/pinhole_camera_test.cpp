@@ -41,7 +41,8 @@ TEST(PinholeCamera, ATiltMakesTheScaleVaryAcrossTheImage) {
     // One side of the plane is nearer the camera than the other: perspective.
     EXPECT_GT(std::abs(scale_at(10.0) - scale_at(140.0)), 0.05);
     // The centre of projection is `distance_mm` from the look-at point, in front (z < 0).
-    EXPECT_NEAR((camera.centreOfProjection() - Eigen::Vector3d(50.0, 75.0, 0.0)).norm(), 380.0, 1e-9);
+    EXPECT_NEAR((camera.centreOfProjection() - Eigen::Vector3d(50.0, 75.0, 0.0)).norm(), 380.0,
+                1e-9);
     EXPECT_LT(camera.centreOfProjection().z(), 0.0);
 }
 

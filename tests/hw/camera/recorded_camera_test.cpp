@@ -62,8 +62,8 @@ TEST(RecordedCamera, PlaysAVideoFile) {
     const fs::path dir = freshDirectory("needlesteer_video");
     const std::string path = (dir / "clip.avi").string();
     {
-        cv::VideoWriter writer(path, cv::CAP_OPENCV_MJPEG, cv::VideoWriter::fourcc('M', 'J', 'P', 'G'),
-                               20.0, cv::Size(64, 48));
+        cv::VideoWriter writer(path, cv::CAP_OPENCV_MJPEG,
+                               cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), 20.0, cv::Size(64, 48));
         ASSERT_TRUE(writer.isOpened());
         for (int k = 0; k < 5; ++k) {
             writer.write(numbered(k * 2));
@@ -91,7 +91,8 @@ TEST(RecordedCamera, RefusesWhatItCannotPlayNamingThePath) {
         }
         return std::string();
     };
-    EXPECT_NE(message("/nonexistent/clip.avi").find("/nonexistent/clip.avi: no such file"), std::string::npos);
+    EXPECT_NE(message("/nonexistent/clip.avi").find("/nonexistent/clip.avi: no such file"),
+              std::string::npos);
     const fs::path empty = freshDirectory("needlesteer_empty_sequence");
     EXPECT_NE(message(empty.string()).find("holds no image"), std::string::npos);
     const fs::path text = empty / "clip.avi";

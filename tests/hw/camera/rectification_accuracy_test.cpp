@@ -39,7 +39,8 @@ double worstPlaneError(const SimulatedCamera& camera, const Eigen::Matrix3d& ima
 
 TEST(RectificationAccuracy, TiltedWebcamMeetsTheIssuesNumbers) {
     SimulatedCamera camera({}, phantomSceneFor(test::phantomScenario()));  // 3, -2, 0.5 degrees
-    const test::CalibratedRig rig = test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
+    const test::CalibratedRig rig =
+        test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
     const vision::PlaneCalibration& c = rig.calibration;
     EXPECT_LT(c.rms_error_mm, 0.2);
     const double truth = trueResolution(camera, rig.scene.chessboard);
@@ -54,7 +55,8 @@ TEST(RectificationAccuracy, FrontoParallelResolutionIsDistanceOverFocalLength) {
     SimulatedCameraConfig config;
     config.camera.tilt_x_deg = config.camera.tilt_y_deg = config.camera.roll_deg = 0.0;
     SimulatedCamera camera(config, phantomSceneFor(test::phantomScenario()));
-    const test::CalibratedRig rig = test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
+    const test::CalibratedRig rig =
+        test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
     // Analytic: 380 mm * 3 um / 4.21 mm = 0.27078 mm/px.
     const double truth = 380.0 * 0.003 / 4.21;
     EXPECT_LT(std::abs(rig.calibration.resolution_mm_per_px - truth) / truth, 0.005)
@@ -70,7 +72,8 @@ TEST(RectificationAccuracy, HoldsUnderAStrongerTiltAndMoreNoise) {
     config.noise_sigma = 6.0;
     config.blur_sigma_px = 1.3;
     SimulatedCamera camera(config, phantomSceneFor(test::phantomScenario()));
-    const test::CalibratedRig rig = test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
+    const test::CalibratedRig rig =
+        test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
     EXPECT_LT(rig.calibration.rms_error_mm, 0.2);
     const double truth = trueResolution(camera, rig.scene.chessboard);
     EXPECT_LT(std::abs(rig.calibration.resolution_mm_per_px - truth) / truth, 0.005);
@@ -88,8 +91,8 @@ TEST(RectificationAccuracy, ASmallBoardMovedAroundCoversTheWorkspace) {
     for (int k = 0; k < 4; ++k) {
         scene.chessboard.origin_mm = placements[k].head<2>();
         scene.chessboard.angle_deg = placements[k].z();
-        const vision::ChessboardDetection d =
-            vision::detectChessboard(camera.render(scene, k / 30.0, k).image, scene.chessboard.spec);
+        const vision::ChessboardDetection d = vision::detectChessboard(
+            camera.render(scene, k / 30.0, k).image, scene.chessboard.spec);
         ASSERT_TRUE(d.found) << "view " << k << ": " << d.reason;
         views.push_back(d.corners);
     }

@@ -67,9 +67,9 @@ inline CalibratedRig calibrate(SimulatedCamera& camera, const PhantomScene& phan
     if (!rig.calibration.accepted()) {
         throw std::runtime_error("simulated calibration refused: " + rig.calibration.reason);
     }
-    rig.rectification = vision::PlaneRectification(rig.calibration.image_to_plane, camera.imageSize(),
-                                                   rig.calibration.px_per_mm,
-                                                   rig.calibration.rectified_size_mm);
+    rig.rectification =
+        vision::PlaneRectification(rig.calibration.image_to_plane, camera.imageSize(),
+                                   rig.calibration.px_per_mm, rig.calibration.rectified_size_mm);
     rig.scene.show_chessboard = false;
     return rig;
 }
@@ -78,9 +78,9 @@ struct TrackedInsertion {
     std::vector<double> position_error_mm;  // filtered tip vs truth, frames with a tip
     std::vector<double> angle_error_deg;
     std::vector<Eigen::Vector2d> tracked_tips;  // plane mm, in frame order
-    int frames_expected = 0;  // frames with at least 3 mm of needle in view
+    int frames_expected = 0;                    // frames with at least 3 mm of needle in view
     int frames_found = 0;
-    int false_tips = 0;       // a tip reported with less than 3 mm of needle in view
+    int false_tips = 0;  // a tip reported with less than 3 mm of needle in view
 };
 
 // Films a pure insertion and tracks it. `planned_kappa` is what the plan expects (the
@@ -96,8 +96,8 @@ inline TrackedInsertion trackInsertion(SimulatedCamera& camera, const Calibrated
     while (!insertion.done()) {
         const SimulatedPureInsertion::Step step = insertion.next();
         rectifier.rectify(step.frame.image, rectified);
-        const vision::TipEstimate e =
-            tracker.update(rectified, vision::InsertionPrior{step.depth_increment_mm, planned_kappa});
+        const vision::TipEstimate e = tracker.update(
+            rectified, vision::InsertionPrior{step.depth_increment_mm, planned_kappa});
         const bool visible = step.depth_mm >= 3.0;
         out.frames_expected += visible ? 1 : 0;
         if (!e.found) {

@@ -20,7 +20,8 @@ cv::Point2d toImage(const SimulatedCamera& camera, const Eigen::Vector2d& plane)
 }
 
 double greyAt(const cv::Mat& bgr, cv::Point2d p) {
-    const cv::Vec3b v = bgr.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
+    const cv::Vec3b v =
+        bgr.at<cv::Vec3b>(static_cast<int>(std::lround(p.y)), static_cast<int>(std::lround(p.x)));
     return (v[0] + v[1] + v[2]) / 3.0;
 }
 
@@ -70,10 +71,12 @@ TEST(SimulatedCamera, DrawsTheNeedleAsAThinDarkCurveWhereItIs) {
         const Eigen::Vector2d on = scene.needle_mm[static_cast<std::size_t>(2 * depth)];
         EXPECT_LT(greyAt(with, toImage(camera, on)), 0.55 * greyAt(without, toImage(camera, on)));
         const Eigen::Vector2d beside = on + Eigen::Vector2d(1.5, 0.0);
-        EXPECT_NEAR(greyAt(with, toImage(camera, beside)), greyAt(without, toImage(camera, beside)), 1.0);
+        EXPECT_NEAR(greyAt(with, toImage(camera, beside)), greyAt(without, toImage(camera, beside)),
+                    1.0);
     }
     const Eigen::Vector2d beyond = scene.needle_mm.back() + Eigen::Vector2d(0.0, 1.5);
-    EXPECT_NEAR(greyAt(with, toImage(camera, beyond)), greyAt(without, toImage(camera, beyond)), 1.0);
+    EXPECT_NEAR(greyAt(with, toImage(camera, beyond)), greyAt(without, toImage(camera, beyond)),
+                1.0);
 }
 
 TEST(SimulatedCamera, ShowsObstaclesShadowsAndTheLightDrifting) {
@@ -101,7 +104,8 @@ TEST(SimulatedCamera, ShowsAChessboardTheDetectorFinds) {
     SimulatedCamera camera({}, scene);
     camera.showChessboard(true);
     const GrabResult g = camera.grab();
-    const vision::ChessboardDetection d = vision::detectChessboard(g.frame.image, scene.chessboard.spec);
+    const vision::ChessboardDetection d =
+        vision::detectChessboard(g.frame.image, scene.chessboard.spec);
     ASSERT_TRUE(d.found) << d.reason;
     // The corners are where the true camera puts them, to about a tenth of a pixel; those
     // under a shadow's edge are pulled by the shading gradient, as they would be on a real
@@ -116,15 +120,15 @@ TEST(SimulatedCamera, ShowsAChessboardTheDetectorFinds) {
     EXPECT_LT(test::percentile(errors, 0.5), 0.2);
     EXPECT_LT(test::percentile(errors, 1.0), 0.6);
     camera.showChessboard(false);
-    EXPECT_FALSE(vision::detectChessboard(camera.grab().frame.image, scene.chessboard.spec, true).found);
+    EXPECT_FALSE(
+        vision::detectChessboard(camera.grab().frame.image, scene.chessboard.spec, true).found);
 }
 
 TEST(SimulatedCamera, TakesTheRigsNeedleFromAnotherThread) {
     SimulatedCamera camera({}, phantomSceneFor(test::phantomScenario()));
     const cv::Mat before = camera.grab().frame.image.clone();
-    std::thread rig([&] {
-        camera.setNeedle(arcPolyline(test::configuration(40.0, 5.0, 90.0), 0.0, 60.0));
-    });
+    std::thread rig(
+        [&] { camera.setNeedle(arcPolyline(test::configuration(40.0, 5.0, 90.0), 0.0, 60.0)); });
     rig.join();
     const cv::Mat after = camera.grab().frame.image;
     const cv::Point2d p = toImage(camera, {40.0, 35.0});

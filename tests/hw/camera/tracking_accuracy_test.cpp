@@ -22,12 +22,15 @@ struct Case {
 
 TEST(TrackingAccuracy, FiveFullInsertionsMeetTheIssuesNumbers) {
     SimulatedCamera camera({}, phantomSceneFor(test::phantomScenario()));
-    const test::CalibratedRig rig = test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
+    const test::CalibratedRig rig =
+        test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
     const Case cases[] = {
         {test::configuration(40.5, 5.0, 92.0), test::configuration(40.0, 5.0, 90.0), 0.0035, 0.004},
-        {test::configuration(50.0, 3.0, 88.0), test::configuration(50.0, 3.5, 90.0), -0.005, -0.0045},
+        {test::configuration(50.0, 3.0, 88.0), test::configuration(50.0, 3.5, 90.0), -0.005,
+         -0.0045},
         {test::configuration(50.0, 6.0, 70.0), test::configuration(50.5, 6.0, 72.0), 0.008, 0.007},
-        {test::configuration(60.0, 4.0, 95.0), test::configuration(60.0, 4.0, 95.0), -0.002, -0.0023},
+        {test::configuration(60.0, 4.0, 95.0), test::configuration(60.0, 4.0, 95.0), -0.002,
+         -0.0023},
         {test::configuration(45.0, 5.0, 90.0), test::configuration(44.0, 5.0, 93.0), 0.0, 0.001},
     };
     std::vector<double> position, angle;
@@ -54,16 +57,19 @@ TEST(TrackingAccuracy, FiveFullInsertionsMeetTheIssuesNumbers) {
     EXPECT_LT(p95, 0.6);
     EXPECT_LT(angle_median, 2.0);
     EXPECT_EQ(false_tips, 0);
-    std::printf("tracking over %d frames (%d with a tip): position median %.3f mm, p95 %.3f mm, "
-                "orientation median %.2f deg, p95 %.2f deg\n",
-                expected, found, median, p95, angle_median, test::percentile(angle, 0.95));
+    std::printf(
+        "tracking over %d frames (%d with a tip): position median %.3f mm, p95 %.3f mm, "
+        "orientation median %.2f deg, p95 %.2f deg\n",
+        expected, found, median, p95, angle_median, test::percentile(angle, 0.95));
 }
 
 TEST(TrackingAccuracy, NoTipWhenTheNeedleIsOutOfView) {
     SimulatedCamera camera({}, phantomSceneFor(test::phantomScenario()));
-    const test::CalibratedRig rig = test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
+    const test::CalibratedRig rig =
+        test::calibrate(camera, phantomSceneFor(test::phantomScenario()));
     const vision::Rectifier rectifier(rig.rectification);
-    vision::TipTracker tracker({}, rig.rectification.pxPerMm(), test::configuration(40.0, 5.0, 90.0));
+    vision::TipTracker tracker({}, rig.rectification.pxPerMm(),
+                               test::configuration(40.0, 5.0, 90.0));
     cv::Mat rectified;
     // Before the insertion: the phantom, its obstacles, shadows, bubbles, noise — no needle.
     for (int k = 0; k < 30; ++k) {

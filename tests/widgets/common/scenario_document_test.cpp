@@ -1,7 +1,7 @@
 #include <limits>
 
-#include <QSignalSpy>
 #include <gtest/gtest.h>
+#include <QSignalSpy>
 
 #include "tests/support/sample_scenario.h"
 #include "widgets/common/scenario_document.h"
@@ -19,7 +19,8 @@ TEST(ScenarioDocument, UndoAndRedoRestoreEveryKindOfEdit) {
 
     ASSERT_TRUE(doc.setWorkspace(Workspace::rect(-5, 0, 110, 160)));
     states.push_back(doc.scenario());
-    ASSERT_TRUE(doc.setWorkspace(Workspace{false, Polygon{{{0, 0}, {120, 0}, {100, 160}, {0, 150}}}}));
+    ASSERT_TRUE(
+        doc.setWorkspace(Workspace{false, Polygon{{{0, 0}, {120, 0}, {100, 160}, {0, 150}}}}));
     states.push_back(doc.scenario());
     ASSERT_TRUE(doc.addObstacle({"", Circle{{30, 40}, 5}}));
     states.push_back(doc.scenario());

@@ -53,14 +53,14 @@ TEST(InsertionErrorPlots, ShowEachErrorInItsDisplayUnit) {
         EXPECT_GT(plots.strip(k)->drawnPointCount(0), 0) << "strip " << k;
     }
     // Axes follow the data in display units (deg, mm, mm, mm/s) and always show zero.
-    const auto* beta_axis = qobject_cast<QtCharts::QValueAxis*>(
-        plots.strip(0)->chart()->axes(Qt::Vertical).front());
+    const auto* beta_axis =
+        qobject_cast<QtCharts::QValueAxis*>(plots.strip(0)->chart()->axes(Qt::Vertical).front());
     ASSERT_NE(beta_axis, nullptr);
     EXPECT_LE(beta_axis->min(), 0.0);
     EXPECT_GE(beta_axis->max(), 0.3);
     EXPECT_LT(beta_axis->max(), 0.5);
-    const auto* y_axis = qobject_cast<QtCharts::QValueAxis*>(
-        plots.strip(2)->chart()->axes(Qt::Vertical).front());
+    const auto* y_axis =
+        qobject_cast<QtCharts::QValueAxis*>(plots.strip(2)->chart()->axes(Qt::Vertical).front());
     EXPECT_LE(y_axis->min(), -0.2);
     EXPECT_GE(y_axis->max(), 0.0);
 }

@@ -1,8 +1,8 @@
 #include <cmath>
 
+#include <gtest/gtest.h>
 #include <QSignalSpy>
 #include <QTest>
-#include <gtest/gtest.h>
 
 #include "tests/support/gui_helpers.h"
 #include "tests/support/sample_scenario.h"
@@ -19,7 +19,7 @@ using test::drag;
 constexpr double kPixelTolMm = 0.25;
 
 class PlaneViewTest : public ::testing::Test {
-protected:
+  protected:
     void SetUp() override {
         doc.reset(test::sampleScenario(), QString());
         view = std::make_unique<PlaneView>(&doc);
@@ -99,7 +99,7 @@ TEST_F(PlaneViewTest, ClickingCornersAndTheFirstCornerAgainAddsAPolygonObstacle)
     click(view.get(), at(20, 45));
     EXPECT_TRUE(view->gestureInProgress());
     EXPECT_EQ(s().obstacles.size(), 1u);  // nothing added before it is closed
-    click(view.get(), at(10.5, 30.5));     // near the first corner: closes
+    click(view.get(), at(10.5, 30.5));    // near the first corner: closes
     ASSERT_EQ(s().obstacles.size(), 2u);
     const auto& p = std::get<Polygon>(s().obstacles[1].shape);
     ASSERT_EQ(p.vertices.size(), 3u);
