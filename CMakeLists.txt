@@ -22,9 +22,10 @@ include(ProjectWarnings)
 
 configure_file(core/common/version.h.in "${CMAKE_CURRENT_BINARY_DIR}/generated/core/common/version.h" @ONLY)
 
-# Dependencies point one way: app -> widgets -> core and app -> hw -> core.
+# Dependencies point one way: app -> widgets -> core, app -> sim -> hw -> core.
 add_subdirectory(core)
 add_subdirectory(hw)
+add_subdirectory(sim)
 add_subdirectory(widgets)
 add_subdirectory(resources)
 add_subdirectory(app)

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "app/cli/commands.h"
 #include "app/console/console_options.h"
 #include "app/console/console_parts.h"
@@ -40,13 +40,13 @@ int main(int argc, char** argv) {
 
     namespace console = needlesteer::console;
     console::ConsoleOptions options;
-    console::RigConfig config;
+    needlesteer::RigConfig config;
     try {
         options = console::parseConsoleOptions(args);
-        config = options.config_file ? console::loadRigConfigFile(*options.config_file)
+        config = options.config_file ? needlesteer::loadRigConfigFile(*options.config_file)
                                      : console::defaultRigConfig();
         if (options.controller_address) {
-            config.robot.backend = console::RobotBackend::Remote;
+            config.robot.backend = needlesteer::RobotBackend::Remote;
             config.robot.controller_address = *options.controller_address;
         }
         if (options.slicer_listen) {
@@ -55,7 +55,7 @@ int main(int argc, char** argv) {
     } catch (const needlesteer::cli::UsageError& e) {
         std::cerr << "needlesteer: " << e.what() << "\n";
         return 2;
-    } catch (const console::RigConfigError& e) {
+    } catch (const needlesteer::RigConfigError& e) {
         std::cerr << "needlesteer: " << e.what() << "\n";
         return 2;
     }

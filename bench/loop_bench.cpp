@@ -17,9 +17,9 @@
 #include "core/control/faults.h"
 #include "core/scenario/scenario_loader.h"
 #include "hw/robot/robot.h"
-#include "hw/robot/simulated_rig.h"
 #include "hw/robot/steering_loop.h"
 #include "hw/rt/realtime_loop.h"
+#include "hw/simulated/simulated_rig.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
 // bench_planner: the Arc-based RRT against OMPL's RRT on a forward-only Dubins state space,
 // on every example scenario, plus the adaptive replanning from mid-insertion tips. Prints
-// medians, p90s, success rates and ratios (issue 3, "Performance"). Never run by ctest.
+// medians, p90s, success rates and ratios ("Performance"). Never run by ctest.
 //
 // Same problem for both: workspace, obstacles and safety margin through the same state
 // validity checker, goal = the target disc (OMPL samples it with any heading, so its goal

@@ -1,4 +1,4 @@
-// Session recorder benchmark (issue 7): a 5-minute simulated insertion with 1 kHz
+// Session recorder benchmark: a 5-minute simulated insertion with 1 kHz
 // telemetry and 30 fps 1280x720 camera frames, produced by their own threads at those
 // rates (or `--speed` times faster), recorded by hw/recording's Recorder. Prints the drops
 // (must be zero), the recorder thread's CPU as a share of one core, the database size per

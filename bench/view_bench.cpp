@@ -1,4 +1,4 @@
-// bench_view: what one paint of the console's central view costs on the GUI thread (issue 6:
+// bench_view: what one paint of the console's central view costs on the GUI thread (the target:
 // "rendering a frame with overlays under 5 ms"). The view is the real PlaneView drawing the
 // paper-single-arc scenario with a plan, earlier plans, the needle trace and both tips over
 // the simulated camera's rectified frame (filmed, calibrated and rectified as the console's

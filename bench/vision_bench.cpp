@@ -1,5 +1,5 @@
 // bench_vision: per-frame cost of the camera thread's vision work on the paper's 1280x720
-// webcam (issue 5): rectification (one cv::remap) plus automatic tip tracking, on frames of
+// webcam: rectification (one cv::remap) plus automatic tip tracking, on frames of
 // the simulated camera filming full pure insertions. Target: median under 8 ms on one core,
 // so a 30 fps camera uses under a quarter of a core. Also prints the simulated camera's own
 // rendering cost (the simulator renders at 30 fps of simulated time). Plain main: prints

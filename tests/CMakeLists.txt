@@ -5,7 +5,9 @@
 # `packaging`.
 set(CMAKE_AUTOMOC ON)
 
+# Tests may include any header of the project (and tests/support/): they test every layer.
 add_library(needlesteer_test_support INTERFACE)
+target_include_directories(needlesteer_test_support INTERFACE "${PROJECT_SOURCE_DIR}")
 target_compile_definitions(needlesteer_test_support INTERFACE
     NEEDLESTEER_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     NEEDLESTEER_TEST_RESOURCES="${CMAKE_CURRENT_SOURCE_DIR}/resources"
@@ -38,10 +40,10 @@ function(needlesteer_test_folder folder label)
     set_property(GLOBAL APPEND PROPERTY NEEDLESTEER_TESTS_${label} ${name})
 endfunction()
 
-foreach(component common geometry scenario needle planning kinematics control vision session)
+foreach(component common geometry scenario needle planning kinematics control vision session procedure)
     needlesteer_test_folder(core/${component} unit needlesteer_core GTest::gtest_main GTest::gmock)
 endforeach()
-foreach(component rt robot camera link recording)
+foreach(component rt robot simulated camera link recording config)
     needlesteer_test_folder(hw/${component} unit needlesteer_hw GTest::gtest_main GTest::gmock)
 endforeach()
 foreach(component common view plots calibration review)
@@ -49,15 +51,15 @@ foreach(component common view plots calibration review)
 endforeach()
 needlesteer_test_folder(app gui needlesteer_app needlesteer_qt_test_main
     $<TARGET_OBJECTS:needlesteer_resources>)
-# The headless closed-loop simulation (app/sim) and the commands (app/cli): no display.
+# The headless closed-loop simulation (sim/) and the commands (app/cli): no display.
 # Label `app`: they link the whole application, so the asan run (label `unit`, core and hw)
 # does not rebuild the console under the sanitizers.
-needlesteer_test_folder(app/sim app needlesteer_app GTest::gtest_main)
+needlesteer_test_folder(sim app needlesteer_sim GTest::gtest_main)
 needlesteer_test_folder(app/cli app needlesteer_app GTest::gtest_main)
 
 # The controller process (app/controller), run as a child process on 127.0.0.1.
 if(TARGET needlesteer-controller)
-    needlesteer_test_folder(app_controller unit needlesteer_hw GTest::gtest_main)
+    needlesteer_test_folder(app_controller unit needlesteer_hw needlesteer_core GTest::gtest_main)
     add_dependencies(test_app_controller needlesteer-controller)
     add_dependencies(test_app needlesteer-controller)  # tests/app/remote_console_test.cpp
     target_compile_definitions(test_app PRIVATE
@@ -75,7 +77,7 @@ set_tests_properties(cli/help PROPERTIES LABELS cli PASS_REGULAR_EXPRESSION "Usa
 add_test(NAME cli/unknown_command COMMAND needlesteer frobnicate)
 set_tests_properties(cli/unknown_command PROPERTIES LABELS cli WILL_FAIL TRUE)
 
-# `needlesteer plan` (issue 3): a bad scenario file exits 2, prints nothing on stdout and one
+# `needlesteer plan`: a bad scenario file exits 2, prints nothing on stdout and one
 # line on stderr naming the key path; a valid one prints one JSON object per run and a summary;
 # a start inside an obstacle fails (exit 1) with its reason.
 add_test(NAME cli/plan_bad_scenario_exits_2 COMMAND sh -c
@@ -91,7 +93,7 @@ add_test(NAME cli/plan_entry_in_obstacle_exits_1 COMMAND sh -c
 set_tests_properties(cli/plan_bad_scenario_exits_2 cli/plan_entry_in_obstacle_exits_1
     PROPERTIES LABELS cli)
 
-# `needlesteer soak` (issue 9): a short soak through the real executable, every example and
+# `needlesteer soak`: a short soak through the real executable, every example and
 # feedback mode with a random fault each; it exits 1 on any run that moved while held, did not
 # zero its commands within a cycle, or left a fault out of its session. docs/safety.md "Soak"
 # has the 10-minute run.
@@ -118,4 +120,4 @@ add_custom_target(unit_tests DEPENDS ${unit_tests})
 # connections, whose futex-based QMutex ThreadSanitizer cannot see in Debian's
 # uninstrumented Qt; docs/safety.md "Sanitizers" says how they are covered instead.
 add_custom_target(threaded_tests DEPENDS
-    test_hw_rt test_hw_robot test_hw_link test_hw_recording test_app_controller)
+    test_hw_rt test_hw_robot test_hw_simulated test_hw_link test_hw_recording test_app_controller)

@@ -1,6 +1,6 @@
 // `needlesteer calibrate IMAGE... --board COLSxROWS --square-mm S [--px-per-mm P]
 //  [--origin X,Y] [--size-mm W,H] [--max-rms MM] [--camera ID] [--out FILE] [--json]`:
-// the metric rectification of section VI-A from chessboard images (issue 5): the homography
+// the metric rectification of section VI-A from chessboard images: the homography
 // from image pixels to plane millimetres, the resolution by least squares, the RMS error.
 #include <cmath>
 #include <cstdio>
@@ -13,7 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "core/common/angles.h"
 #include "core/vision/calibration_file.h"
 #include "core/vision/chessboard.h"

@@ -2,7 +2,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "core/session/csv_export.h"
 #include "core/session/mcap_export.h"
 #include "core/session/session_error.h"

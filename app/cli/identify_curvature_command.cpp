@@ -1,5 +1,5 @@
 // `needlesteer identify-curvature TRAJECTORY.csv... [--max-rms MM] [--json]`: the natural
-// curvature kappa_max from the tip trajectories of pure insertions (section VI-A, issue 5):
+// curvature kappa_max from the tip trajectories of pure insertions (section VI-A):
 // one Levenberg-Marquardt arc fit per file, their mean and standard deviation.
 #include <cmath>
 #include <fstream>
@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "core/vision/curvature_identification.h"
 
 namespace needlesteer::cli {

@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "core/common/angles.h"
 #include "core/kinematics/insertion_task.h"
 #include "core/kinematics/viper_s650.h"

@@ -1,5 +1,5 @@
 // `needlesteer plan SCENARIO.json [--from X,Y,DEG] [--seed N] [--runs K] [--time-limit S]
-//  [--json] [--svg OUT.svg]`: the Arc-based RRT on a scenario file (issue 3), each path
+//  [--json] [--svg OUT.svg]`: the Arc-based RRT on a scenario file, each path
 // checked by the independent validator and turned into its duty-cycle schedule.
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "app/cli/plan_svg.h"
 #include "core/common/angles.h"
 #include "core/planning/arc_rrt_planner.h"
@@ -39,7 +39,7 @@ Arguments planArguments() {
         .option("json", false, "one JSON object per run (and a summary line with --runs)")
         .option("svg", true, "draw the first run (workspace, obstacles, tree, path) to OUT.svg")
         .option("approach", true,
-                "straight (turn early, then straight; default) or arc (the seed's single last "
+                "straight (turn early, then straight; default) or arc (the paper's single last "
                 "arc); overrides the scenario's planner.approach")
         .option("help", false, "show this help");
     return a;

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "core/session/session_error.h"
 #include "core/session/session_replay.h"
 #include "widgets/review/replay_clock.h"

@@ -5,7 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "core/session/session_error.h"
 #include "core/session/session_files.h"
 #include "core/session/session_reader.h"

@@ -1,5 +1,6 @@
 // `needlesteer simulate SCENARIO.json --feedback none|operator|tracking [--runs N] [--seed S]
-//  [--record DIR] [--json] [--realtime]`: the seed's experiment in simulation (issue 10).
+//  [--record DIR] [--json] [--realtime] [--config RIG.json]`: the paper's experiment in
+//  simulation, run by the console's own insertion procedure (sim/closed_loop_simulation.h).
 #include <unistd.h>
 
 #include <algorithm>
@@ -15,13 +16,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "app/cli/parallel_runs.h"
-#include "app/sim/closed_loop_simulation.h"
-#include "app/sim/result_plot.h"
-#include "app/sim/simulation_recording.h"
+#include "app/cli/result_plot.h"
 #include "core/scenario/scenario_error.h"
 #include "core/scenario/scenario_loader.h"
+#include "hw/config/rig_config.h"
+#include "sim/closed_loop_simulation.h"
+#include "sim/simulation_recording.h"
 
 namespace needlesteer::cli {
 
@@ -41,9 +43,12 @@ Arguments simulateArguments() {
         .option("realtime", false, "pace the simulation to the wall clock")
         .option("jobs", true, "parallel runs (default: all cores)")
         .option("plot", true, "write a PNG of the runs: paths on the plane and error against depth")
-        .option("stop-without-safe-path", false,
-                "stop when no path is found and the last plan would reach an obstacle within "
-                "3 mm")
+        .option("config", true,
+                "the rig configuration to simulate (docs/rig-configuration.md; default: the "
+                "console's default)")
+        .option("planner-latency-ms", true,
+                "how long the planner takes to answer, in simulated time (default 0: by the "
+                "procedure's next step)")
         .option("all-frames", false,
                 "tracking: render and track every camera frame, even those in which the "
                 "needle has not advanced 0.1 mm")
@@ -53,11 +58,11 @@ Arguments simulateArguments() {
                 "(comma-separated; T in s, or Tmm of depth; D in s), or random (one per run, "
                 "drawn from its seed)")
         .option("stall-policy", true,
-                "a camera silent for 1 s: pause (default; ends the run) or continue on the "
-                "model")
+                "a camera silent for 1 s: pause (ends the run) or continue on the model "
+                "(default: the rig configuration's camera.stall_policy, pause)")
         .option("approach", true,
                 "how plans meet the target: straight (turn early, then straight; default) or "
-                "arc (the seed's single arc); overrides the scenario's planner.approach")
+                "arc (the paper's single arc); overrides the scenario's planner.approach")
         .option("help", false, "show this help");
     return a;
 }
@@ -156,14 +161,30 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
             plot_path = *a.value("plot");
             options.keep_traces = true;
         }
-        options.stop_without_safe_path = a.has("stop-without-safe-path");
+        if (const auto config = a.value("config")) {
+            try {
+                options.rig = loadRigConfigFile(*config);
+            } catch (const RigConfigError& e) {
+                throw UsageError(std::string("simulate: --config: ") + e.what());
+            }
+        }
+        options.policy.camera_stall = options.rig.camera.stall_policy;
         if (const auto policy = a.value("stall-policy")) {
             if (*policy != "pause" && *policy != "continue") {
                 throw UsageError("simulate: --stall-policy expects pause or continue, got '" +
                                  *policy + "'");
             }
-            options.continue_on_camera_stall = *policy == "continue";
+            options.policy.camera_stall =
+                *policy == "continue" ? CameraStallPolicy::Continue : CameraStallPolicy::Pause;
         }
+        const double latency_ms = a.number("planner-latency-ms", 0.0);
+        if (!(latency_ms >= 0.0 && latency_ms <= 60000.0)) {
+            throw UsageError(
+                "simulate: --planner-latency-ms expects a number from 0 to 60000, "
+                "got " +
+                *a.value("planner-latency-ms"));
+        }
+        options.planner_latency_s = latency_ms / 1000.0;
         if (const auto inject = a.value("inject"); inject && *inject == "random") {
             random_injection = true;
         } else if (inject) {

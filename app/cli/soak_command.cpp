@@ -1,5 +1,5 @@
 // `needlesteer soak SCENARIO.json... [--minutes M] [--seed S] [--record DIR] [--jobs N]
-//  [--json]`: issue 9's soak. Simulated insertions one after another for M minutes of wall
+//  [--json]`: the soak. Simulated insertions one after another for M minutes of wall
 // time, the scenarios and feedback modes in turn, each with one random injected fault drawn
 // from its seed (fault_injection.h), each recorded as a session. After every run it checks
 // what the safety design promises (docs/safety.md "Soak"):
@@ -27,14 +27,14 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "app/cli/parallel_runs.h"
-#include "app/sim/closed_loop_simulation.h"
-#include "app/sim/simulation_recording.h"
 #include "core/scenario/scenario_error.h"
 #include "core/scenario/scenario_loader.h"
 #include "core/session/session_error.h"
 #include "core/session/session_reader.h"
+#include "sim/closed_loop_simulation.h"
+#include "sim/simulation_recording.h"
 
 namespace needlesteer::cli {
 

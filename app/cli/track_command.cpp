@@ -1,5 +1,5 @@
 // `needlesteer track VIDEO|IMAGE_DIR --calibration FILE --entry X,Y,DEG [--kappa K]
-//  [--speed-mm-s V] [--fps F] [--json]`: automatic tip tracking (issue 5) over recorded raw
+//  [--speed-mm-s V] [--fps F] [--json]`: automatic tip tracking over recorded raw
 // camera frames: each frame is rectified with the calibration and the tracker reports the
 // needle tip configuration in plane millimetres, or that it does not see it.
 #include <cmath>
@@ -11,7 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "core/common/angles.h"
 #include "core/vision/calibration_file.h"
 #include "core/vision/plane_rectification.h"

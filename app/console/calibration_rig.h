@@ -3,8 +3,8 @@
 #include <memory>
 
 #include "app/console/camera_pipeline.h"
-#include "app/console/rig_config.h"
 #include "core/scenario/scenario.h"
+#include "hw/config/rig_config.h"
 #include "widgets/calibration/calibration_rig.h"
 
 namespace needlesteer::console {

@@ -11,11 +11,11 @@
 #include <QTimer>
 #include <opencv2/core.hpp>
 
-#include "app/console/rig_config.h"
-#include "app/console/simulated_world_feed.h"
 #include "core/scenario/scenario.h"
 #include "core/vision/camera_calibration.h"
+#include "hw/config/rig_config.h"
 #include "hw/rt/spsc_channel.h"
+#include "hw/simulated/simulated_world.h"
 
 namespace needlesteer::camera {
 class CameraSource;
@@ -55,8 +55,8 @@ struct ProcessedFrame {
     QString reason;       // why no tip
 };
 
-// The camera thread of the console (DESIGN.md "Threads"): it grabs frames from the camera
-// source the rig configuration names, rectifies them with the calibration in force and,
+// The camera thread of the console (docs/architecture.md, "Threads"): it grabs frames from the
+// camera source the rig configuration names, rectifies them with the calibration in force and,
 // during an insertion, runs the tip tracker on them. It lives in its own QThread; the GUI
 // talks to it through queued slots and it answers through queued signals. Frames are
 // offered to the GUI only while it keeps up (at most two in flight): a slow GUI skips frames

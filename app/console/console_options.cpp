@@ -1,6 +1,6 @@
 #include "app/console/console_options.h"
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "hw/link/endpoint.h"
 
 namespace needlesteer::console {

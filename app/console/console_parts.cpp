@@ -2,12 +2,44 @@
 
 #include <QFile>
 
-#include "app/console/arc_rrt_backend.h"
-#include "app/console/remote_rig_session.h"
-#include "app/console/simulated_rig_session.h"
+#include "core/procedure/arc_rrt_backend.h"
+#include "hw/link/remote_steering_rig.h"
 #include "hw/link/token_file.h"
+#include "hw/robot/local_rig.h"
+#include "hw/simulated/simulated_rig_factory.h"
 
 namespace needlesteer::console {
+
+namespace {
+
+// The simulated rig of each insertion (hw/robot/local_rig.h over hw/simulated): in real time
+// at simulation speed 1, else in simulated time paced to that many times the wall clock. Each
+// insertion publishes what the camera sees into a fresh feed of `hub`.
+ProcedureController::RigFactory simulatedRigs(std::shared_ptr<const RigConfig> config,
+                                              std::shared_ptr<SimulatedWorldHub> hub) {
+    return [config, hub](const Scenario& scenario,
+                         std::string& error) -> std::unique_ptr<SteeringRig> {
+        if (!scenario.simulation) {
+            error =
+                "the scenario has no \"simulation\" block, so the simulated rig has no tissue "
+                "to insert into";
+            return nullptr;
+        }
+        try {
+            const RigClock clock =
+                config->robot.simulation_speed > 1.0 ? RigClock::Paced : RigClock::RealTime;
+            LocalRigOptions options = localRigOptions(*config, clock);
+            options.loop.warn = [](const std::string&) {};  // shown by the loop statistics
+            return std::make_unique<LocalRig>(simulatedRigFactory(scenario, *config, hub->renew()),
+                                              options);
+        } catch (const std::exception& e) {
+            error = e.what();
+            return nullptr;
+        }
+    };
+}
+
+}  // namespace
 
 RigConfig defaultRigConfig() {
     QFile file(QStringLiteral(":/config/rig.json"));
@@ -21,11 +53,13 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
     ConsoleParts parts;
     *parts.config = config;
     parts.config_path = config_path;
-    parts.planner = std::make_unique<ArcRrtBackend>(config.limits.max_depth_mm);
+    ArcRrtBackendOptions planning;
+    planning.depth_cap_mm = config.limits.max_depth_mm;
+    parts.planner = std::make_unique<ArcRrtBackend>(planning);
     switch (config.robot.backend) {
         case RobotBackend::Simulated:
             parts.world = std::make_shared<SimulatedWorldHub>();
-            parts.rig_factory = simulatedRigFactory(parts.config, parts.world);
+            parts.rig_factory = simulatedRigs(parts.config, parts.world);
             parts.rig_summary = config.robot.simulation_speed > 1.0
                                     ? QObject::tr("Simulated rig, simulated time ×%1")
                                           .arg(config.robot.simulation_speed)
@@ -33,7 +67,7 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
                                           .arg(config.control_loop.rate_hz);
             break;
         case RobotBackend::Remote: {
-            // needlesteer-controller on the computer wired to the robot (issue 8): the link
+            // needlesteer-controller on the computer wired to the robot: the link
             // connects now and stays connected; each Start drives the controller through it.
             link::RemoteRigConfig link_config;
             std::string error;
@@ -58,8 +92,8 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
             const std::shared_ptr<link::RemoteRig> rig = parts.link->rig();
             const std::string address = config.robot.controller_address;
             parts.rig_factory = [rig, address](const Scenario&,
-                                               std::string&) -> std::unique_ptr<RigSession> {
-                return std::make_unique<RemoteRigSession>(rig, address);
+                                               std::string&) -> std::unique_ptr<SteeringRig> {
+                return std::make_unique<link::RemoteSteeringRig>(rig, address);
             };
             parts.rig_summary =
                 QObject::tr("Remote controller %1").arg(QString::fromStdString(address));

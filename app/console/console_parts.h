@@ -5,10 +5,10 @@
 #include <QString>
 
 #include "app/console/controller_link.h"
-#include "app/console/plan_types.h"
 #include "app/console/procedure_controller.h"
-#include "app/console/rig_config.h"
-#include "app/console/simulated_world_feed.h"
+#include "core/procedure/plan_request.h"
+#include "hw/config/rig_config.h"
+#include "hw/simulated/simulated_world.h"
 
 namespace needlesteer::console {
 

@@ -125,7 +125,7 @@ void MainWindow::buildDocks() {
     resizeDocks({dc_dock, log_dock}, {700, 500}, Qt::Horizontal);
 }
 
-// The link to a remote controller (issue 8): its state and latency in the panel, and each
+// The link to a remote controller: its state and latency in the panel, and each
 // change of state in the log.
 void MainWindow::connectControllerLink() {
     if (!parts_.link) {
@@ -147,7 +147,7 @@ void MainWindow::connectControllerLink() {
         });
 }
 
-// Every click, tool edit and log line goes into the session record (issue 7): into the
+// Every click, tool edit and log line goes into the session record: into the
 // session of the insertion being recorded, or kept for the next one.
 void MainWindow::connectSessionRecord() {
     connect(log_, &LogPanel::logged, procedure_, [this](LogLevel level, const QString& text) {
@@ -255,7 +255,6 @@ void MainWindow::onTelemetry(const std::vector<TelemetrySample>& batch) {
 }
 
 void MainWindow::onFrame() {
-    procedure_->tick();
     camera_->publishPrior(procedure_->trackingPrior());
     const auto& latest = procedure_->digest().latest();
     const bool live = latest && procedure_->insertionUnderway();

@@ -64,6 +64,9 @@ class MainWindow : public QMainWindow {
     // running). Returns the open wizard (the same one while it is open).
     widgets::CalibrationWizard* showCalibrationWizard();
     const RigConfig& rigConfig() const { return *parts_.config; }
+    // The simulated world the simulated camera films (null on a real rig): what the image
+    // shows, for tests that play the operator looking at it.
+    std::shared_ptr<SimulatedWorldHub> simulatedWorld() const { return parts_.world; }
 
   protected:
     void closeEvent(QCloseEvent* event) override;

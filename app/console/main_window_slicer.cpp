@@ -1,4 +1,4 @@
-// MainWindow's 3D Slicer server (issue 8, docs/slicer.md): with slicer.listen set (or
+// MainWindow's 3D Slicer server (docs/slicer.md): with slicer.listen set (or
 // --slicer ADDR:PORT), the console serves the model's tip pose, the planned target and the
 // rectified camera frame to Slicer's OpenIGTLinkIF module on a second port. The server's own
 // thread does the sending; the GUI only hands it the newest of each.

@@ -4,8 +4,8 @@
 
 #include <QUndoStack>
 
-#include "app/console/insertion_recording.h"
 #include "core/session/event_payloads.h"
+#include "hw/recording/insertion_recording.h"
 
 namespace needlesteer::console {
 

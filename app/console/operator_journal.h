@@ -12,12 +12,14 @@
 class QUndoStack;
 class QUndoCommand;
 
+namespace needlesteer {
+class InsertionRecording;
+}
+
 namespace needlesteer::console {
 
-class InsertionRecording;
-
-// The console's clicks, tool edits and log lines between insertions (issue 7: "every click
-// and tool edit"). A session file is one insertion, so what the operator did to set the
+// The console's clicks, tool edits and log lines between insertions ("every click and tool
+// edit"). A session file is one insertion, so what the operator did to set the
 // scene up is kept here, stamped with the wall clock, and written first into the next
 // insertion's session at session time 0 with how long before the start it happened
 // (`before_start_s`). Bounded: beyond kCapacity the oldest are dropped and counted, and the

@@ -4,9 +4,9 @@
 
 #include <QWidget>
 
-#include "app/console/run_state.h"
 #include "app/console/telemetry_digest.h"
 #include "core/control/telemetry.h"
+#include "core/procedure/run_state.h"
 
 class QLabel;
 class QGridLayout;

@@ -5,20 +5,16 @@
 #include "app/console/procedure_controller.h"
 #include "core/session/event_payloads.h"
 
-// ProcedureController: the session recording of each insertion (issue 7), and the console's
-// clicks, edits and log lines, into the session or, between insertions, the journal.
+// ProcedureController: the session recording of each insertion, and the console's clicks,
+// edits and log lines, into the session or, between insertions, the journal.
 namespace needlesteer::console {
 
 using Severity = NoticeBanner::Severity;
 
-double ProcedureController::sessionTime() const {
-    return digest_.latest() ? digest_.latest()->t_s : 0.0;
-}
-
 void ProcedureController::beginRecording() {
     std::string error;
     recording_ = InsertionRecording::begin(session_folder_, document_->scenario(), calibration_,
-                                           1000.0, error);
+                                           rig() ? rig()->telemetryRateHz() : 1000.0, error);
     if (!recording_) {
         log(LogLevel::Warning,
             tr("This insertion is NOT recorded: %1").arg(QString::fromStdString(error)));
@@ -33,18 +29,12 @@ void ProcedureController::beginRecording() {
     journal_.flushInto(*recording_);
     log(LogLevel::Info,
         tr("Recording the session to %1").arg(QString::fromStdString(recording_->file().string())));
-    recording_->event(runEvent(0.0, EventKind::Start, "operator"));
-    if (current_plan_) {
-        recording_->plan(0.0, *current_plan_, false, "initial");
-    }
 }
 
-void ProcedureController::endRecording(const std::string& reason) {
+void ProcedureController::endRecording(const std::string& reason, std::optional<double> error) {
     if (!recording_) {
         return;
     }
-    const std::optional<double> error = distanceToTarget();
-    recording_->event(runEvent(sessionTime(), EventKind::Stop, reason, error));
     // Finishing drains the queues and joins the recorder thread: off the GUI thread, which
     // never waits on the disk. The result comes back as a log line.
     std::shared_ptr<InsertionRecording> closing(std::move(recording_));
@@ -74,7 +64,7 @@ void ProcedureController::endRecording(const std::string& reason) {
 
 void ProcedureController::noteOperatorEvent(SessionEvent event) {
     if (recording_) {
-        event.t_s = sessionTime();
+        event.t_s = supervisor().sessionTime();
         recording_->event(event);
     } else {
         journal_.keep(std::move(event));

@@ -4,7 +4,7 @@
 
 #include <QDialog>
 
-#include "app/console/rig_config.h"
+#include "hw/config/rig_config.h"
 
 class QComboBox;
 class QDoubleSpinBox;
@@ -30,7 +30,7 @@ class SettingsDialog : public QDialog {
     bool applyTo(const QString& path);
 
   signals:
-    void applied(const needlesteer::console::RigConfig& config, const QString& saved_path);
+    void applied(const needlesteer::RigConfig& config, const QString& saved_path);
 
   private:
     RigConfig edited() const;

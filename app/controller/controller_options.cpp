@@ -1,6 +1,6 @@
 #include "app/controller/controller_options.h"
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "core/scenario/scenario_loader.h"
 #include "hw/link/token_file.h"
 
@@ -21,6 +21,9 @@ cli::Arguments declare() {
         .option("log", true, "append state changes and link events to this file")
         .option("sessions", true, "record each insertion's session in this folder")
         .option("no-record", false, "do not record sessions")
+        .option("no-realtime-priority", false,
+                "run the control loop at normal priority (no SCHED_FIFO request)")
+        .option("no-memory-lock", false, "do not lock the process memory (no mlockall)")
         .option("help", false, "show this help and exit");
     return a;
 }
@@ -31,6 +34,7 @@ std::string controllerUsage() {
     return "Usage: needlesteer-controller [--listen ADDR:PORT] [--token-file FILE] [--rate HZ]\n"
            "                              [--robot NAME] [--scenario FILE] [--log FILE]\n"
            "                              [--sessions DIR | --no-record]\n"
+           "                              [--no-realtime-priority] [--no-memory-lock]\n"
            "\n"
            "Runs the steering control loop over a robot backend and serves one console at a\n"
            "time over OpenIGTLink (docs/controller-protocol.md). State changes go to stderr.\n"
@@ -91,6 +95,8 @@ ControllerOptions parseControllerOptions(const std::vector<std::string>& args) {
     o.log_file = a.value("log");
     o.sessions_dir = a.value("sessions");
     o.record = !a.has("no-record");
+    o.realtime_priority = !a.has("no-realtime-priority");
+    o.lock_memory = !a.has("no-memory-lock");
     if (o.sessions_dir && !o.record) {
         throw cli::UsageError("--sessions and --no-record: expected one of them, not both");
     }

@@ -20,6 +20,9 @@
 //   --sessions DIR       where each insertion's session is recorded (default: as the
 //                        console, $NEEDLESTEER_SESSION_DIR or ~/.local/share/needlesteer/sessions)
 //   --no-record          do not record sessions
+//   --no-realtime-priority  the control loop at normal priority (no SCHED_FIFO request:
+//                        a desktop test, or a system that refuses it noisily)
+//   --no-memory-lock     no mlockall (a machine with a low RLIMIT_MEMLOCK)
 namespace needlesteer::controller {
 
 struct ControllerOptions {
@@ -33,6 +36,8 @@ struct ControllerOptions {
     std::optional<std::string> log_file;
     std::optional<std::string> sessions_dir;  // nullopt: the default folder
     bool record = true;
+    bool realtime_priority = true;  // SCHED_FIFO for the control loop, when granted
+    bool lock_memory = true;        // mlockall, when granted
     bool help = false;
 };
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "app/controller/controller_backend.h"
 #include "app/controller/controller_options.h"
 #include "app/controller/event_log.h"
@@ -13,7 +13,7 @@
 #include "hw/link/controller_server.h"
 
 // `needlesteer-controller`: the steering control of section V as its own process, on the
-// computer wired to the robot (the seed's two-PC setup, section VI-A), serving one console
+// computer wired to the robot (the paper's two-PC setup, section VI-A), serving one console
 // over OpenIGTLink. It exits on SIGINT or SIGTERM after holding the motion.
 namespace {
 

@@ -25,15 +25,7 @@ SessionEvent scheduleEvent(double t_s, const DutyCycleSchedule& schedule, std::u
 }  // namespace
 
 std::filesystem::path RecordingBackend::defaultFolder() {
-    if (const char* dir = std::getenv("NEEDLESTEER_SESSION_DIR"); dir != nullptr && *dir != '\0') {
-        return dir;
-    }
-    if (const char* data = std::getenv("XDG_DATA_HOME"); data != nullptr && *data != '\0') {
-        return std::filesystem::path(data) / "needlesteer" / "sessions";
-    }
-    const char* home = std::getenv("HOME");
-    return std::filesystem::path(home != nullptr ? home : ".") / ".local" / "share" /
-           "needlesteer" / "sessions";
+    return defaultSessionFolder();
 }
 
 RecordingBackend::RecordingBackend(std::unique_ptr<ControllerBackend> inner,
@@ -142,7 +134,7 @@ bool RecordingBackend::resumeInsertion(std::string& reason) {
     return true;
 }
 
-bool RecordingBackend::correctTip(const link::TipCorrection& c, std::string& reason) {
+bool RecordingBackend::correctTip(const TipCorrection& c, std::string& reason) {
     if (!inner_->correctTip(c, reason)) {
         return false;
     }

@@ -14,7 +14,7 @@ namespace needlesteer {
 class Recorder;
 }
 
-// Every insertion the controller process runs is recorded without being asked (issue 7),
+// Every insertion the controller process runs is recorded without being asked,
 // as the console records its own: a decorator over the robot backend that opens a session
 // at each start and writes what passes through it - every telemetry sample the link thread
 // drains, each schedule the console loads (as a replan with its duty-cycle schedule; the
@@ -48,20 +48,21 @@ class RecordingBackend : public ControllerBackend {
     // A line of the link's event log, recorded while a session is open.
     void note(const std::string& line);
 
-    link::ControllerLimits limits() const override { return inner_->limits(); }
+    ControllerLimits limits() const override { return inner_->limits(); }
     bool loadSchedule(const DutyCycleSchedule& schedule, std::string& reason) override;
     bool startInsertion(std::string& reason) override;
     void holdMotion() override;
     bool resumeInsertion(std::string& reason) override;
-    bool correctTip(const link::TipCorrection& correction, std::string& reason) override;
+    bool correctTip(const TipCorrection& correction, std::string& reason) override;
     bool reset(std::string& reason) override;
-    link::BackendStatus status() const override { return inner_->status(); }
+    RigStatus status() const override { return inner_->status(); }
     std::size_t drainTelemetry(std::vector<TelemetrySample>& out) override;
     std::optional<Eigen::Matrix4d> endEffectorPose() const override {
         return inner_->endEffectorPose();
     }
     void shutdown() override;
     std::string description() const override { return inner_->description(); }
+    double telemetryRateHz() const override { return inner_->telemetryRateHz(); }
 
   private:
     void begin();

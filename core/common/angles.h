@@ -3,7 +3,8 @@
 #include <cmath>
 
 // Internally every angle is in radians; degrees appear only at user-facing surfaces
-// (scenario files, command-line output, the console), as DESIGN.md "Frames and units" says.
+// (scenario files, command-line output, the console), as docs/architecture.md, "Frames and units",
+// says.
 namespace needlesteer {
 
 inline constexpr double kPi = 3.14159265358979323846;

@@ -3,9 +3,9 @@
 #include <array>
 #include <cstdint>
 
+#include "core/control/duty_cycle_schedule.h"
 #include "core/control/faults.h"
 #include "core/control/telemetry.h"
-#include "core/planning/duty_cycle_schedule.h"
 
 // The duty-cycle control of section V-A: the state machine of Fig. 5 that alternates spin
 // omega = omega_ref and omega = 0 on joint 6 and sets the insertion velocity nu for the

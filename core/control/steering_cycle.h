@@ -3,11 +3,11 @@
 #include <cstdint>
 
 #include "core/control/duty_cycle_controller.h"
+#include "core/control/duty_cycle_schedule.h"
 #include "core/control/insertion_controller.h"
 #include "core/control/telemetry.h"
 #include "core/geometry/configuration.h"
 #include "core/needle/unicycle_model.h"
-#include "core/planning/duty_cycle_schedule.h"
 
 // The steering control module of Fig. 4 as one step function: measured joints in ->
 // duty-cycle FSM -> insertion PID -> joint commands and a telemetry sample out. It has no

@@ -49,7 +49,7 @@ ArcCircle arcCircle(const Arc& arc);
 // distance computations, made conservative by subtracting this bound (1e-7 mm).
 bool isNearlyStraight(const Arc& arc, double* sagitta_bound = nullptr);
 
-// The Arc-based RRT extension (the seed's reference [3]): the unique arc tangent to `from`'s
+// The Arc-based RRT extension (the paper's reference [3]): the unique arc tangent to `from`'s
 // heading that passes through `point`. With d the distance to the point and theta the signed
 // angle from the heading to the point, kappa = 2 sin(theta) / d and length = d theta / sin(theta).
 // nullopt when the point is not strictly in front (|theta| >= pi/2) or coincides with `from`.

@@ -3,7 +3,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-// The bevel-tip needle in 3D, the model of section II (Webster et al., the seed's [1]): a
+// The bevel-tip needle in 3D, the model of section II (Webster et al., the paper's [1]): a
 // frame at the tip whose x axis is the heading, moved by two inputs only -- insertion
 // nu = nu_x and spin omega = omega_x -- under the nonholonomic constraints
 // omega_y = nu_y = nu_z = 0 and omega_z = nu kappa: pushed, the tip turns about its own z

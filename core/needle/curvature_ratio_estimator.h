@@ -3,7 +3,7 @@
 #include <optional>
 
 // Online estimate of how much the needle actually curves compared with the identified
-// natural curvature kappa_max, from the tracked tip during the insertion. The seed's
+// natural curvature kappa_max, from the tracked tip during the insertion. The paper's
 // kappa_max comes from pure insertions before the procedure (section VI-A) and the tissue
 // along the real path may differ (the `paper-single-arc` scenario curves 12% less). With
 // the tip tracked at every frame the system can measure it. Integrating (2), the heading at
@@ -22,8 +22,7 @@
 // identified kappa_max as a prior of standard deviation `identified_ratio_sd`:
 //   w = sd_prior^2 / (sd_prior^2 + sd_fit^2),  r = 1 + w (r_fit - 1).
 // Early in the turn the identification wins; once the turn spans a few tenths of a radian
-// the measurement does. Without it a fit over 1.7 degrees of turn swung kappa_max from +46 %
-// to -35 % within 7 mm (narrow-gap, seed 1; the truth was -6 %) and made the gap unplannable.
+// the measurement does. Why these values: docs/planner.md.
 namespace needlesteer {
 
 struct CurvatureRatioSettings {
@@ -31,13 +30,9 @@ struct CurvatureRatioSettings {
     int min_samples = 20;
     double min_ratio = 0.5;  // a fit outside [min, max] is the tracker's, not the tissue's
     double max_ratio = 1.5;
-    // The tracker's heading error, correlated over millimetres: measured on the simulated rig
-    // (tracked minus true heading, 9 runs of three examples) 0.003-0.01 rad rms per 10 mm of
-    // depth, with episodes of 0.02-0.04 rad while little needle is visible. And how far the
-    // tissue along the path may curve from the identified kappa_max (the paper-single-arc
-    // scenario: 12 %). 0.02 rad was measured too: it learnt paper-single-arc's weaker tissue
-    // so late that the seed's single arc (which needs all of kappa_max at the end) ended
-    // 0.55 mm off instead of 0.29; 0.01 keeps narrow-gap free of collisions (seeds 1-40).
+    // The tracker's heading error, correlated over millimetres (measured on the simulated
+    // rig, docs/planner.md), and how far the tissue along the path may curve from the
+    // identified kappa_max.
     double heading_error_rad = 0.01;
     double identified_ratio_sd = 0.15;
     // The ratio in force is replaced only when the fit has moved by more than this: each

@@ -66,6 +66,13 @@ class AdaptiveReplanner {
     // the workspace, obstacles and target as they are now. Adjusts or replans (see above).
     ReplanResult update(const PlanningProblem& problem, const TerminationCondition& termination);
 
+    // Makes `plan` the plan in force, as if this replanner had made it: the caller keeps the
+    // plan in force itself (the insertion procedure), so the replanner needs no memory.
+    void adopt(const Plan& plan, bool reaches_target) {
+        current_ = plan;
+        reaches_target_ = reaches_target;
+    }
+
     const std::optional<Plan>& currentPlan() const { return current_; }
     bool reachesTarget() const { return reaches_target_; }
     void reset();

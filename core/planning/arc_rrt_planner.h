@@ -9,7 +9,7 @@
 #include "core/planning/planning_problem.h"
 #include "core/planning/termination_condition.h"
 
-// The Arc-based RRT of the seed's reference [3] (section IV-A): a tree of tip configurations
+// The Arc-based RRT of the paper's reference [3] (section IV-A): a tree of tip configurations
 // grown by explicit arcs. Each iteration samples a point (the target with probability
 // goal_bias, else uniformly in the free workspace), picks the closest tree node from which the
 // point is reachable -- in front of it, by the arc tangent to its heading with curvature

@@ -1,5 +1,7 @@
 #include "core/planning/planning_problem.h"
 
+#include "core/scenario/scenario_events.h"
+
 #include <cmath>
 #include <sstream>
 
@@ -73,22 +75,7 @@ PlanningProblem PlanningProblem::fromScenario(const Scenario& scenario) {
 }
 
 bool PlanningProblem::apply(const ScenarioEvent& event) {
-    if (const auto* to = std::get_if<Eigen::Vector2d>(&event.action)) {
-        target.position = *to;
-        return true;
-    }
-    if (const auto* added = std::get_if<Obstacle>(&event.action)) {
-        obstacles.push_back(*added);
-        return true;
-    }
-    const auto& id = std::get<std::string>(event.action);
-    for (auto it = obstacles.begin(); it != obstacles.end(); ++it) {
-        if (it->id == id) {
-            obstacles.erase(it);
-            return true;
-        }
-    }
-    return false;
+    return applyScenarioEvent(event, target, obstacles);
 }
 
 std::optional<ProblemDiagnosis> diagnoseProblem(const PlanningProblem& problem, double margin_mm) {

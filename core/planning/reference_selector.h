@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "core/planning/duty_cycle_schedule.h"
+#include "core/control/duty_cycle_schedule.h"
 #include "core/planning/plan.h"
 
 // The reference selector of section IV-C: from the planned path, the duty-cycle sequence

@@ -34,7 +34,7 @@ struct DutyCycleParameters {
 };
 
 // How a plan's last arc meets the target (core/planning/straight_approach.h): `straight`, a
-// turn at kappa_max then a straight segment (the default); `arc`, the seed's single arc of
+// turn at kappa_max then a straight segment (the default); `arc`, the paper's single arc of
 // constant curvature.
 enum class PlanApproach { straight, arc };
 

@@ -7,9 +7,9 @@
 
 #include <Eigen/Core>
 
+#include "core/control/duty_cycle_schedule.h"
 #include "core/geometry/configuration.h"
 #include "core/geometry/shapes.h"
-#include "core/planning/duty_cycle_schedule.h"
 #include "core/planning/plan.h"
 #include "core/scenario/scenario.h"
 #include "core/session/session_event.h"

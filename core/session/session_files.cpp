@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 
 #include "core/session/session_error.h"
 
@@ -35,6 +36,18 @@ std::string sessionFileName(std::time_t start, const std::string& scenario_name)
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
     return std::string(stamp) + "-" + safeName(scenario_name) + kSessionExtension;
+}
+
+std::filesystem::path defaultSessionFolder() {
+    if (const char* dir = std::getenv("NEEDLESTEER_SESSION_DIR"); dir != nullptr && *dir != '\0') {
+        return dir;
+    }
+    if (const char* data = std::getenv("XDG_DATA_HOME"); data != nullptr && *data != '\0') {
+        return std::filesystem::path(data) / "needlesteer" / "sessions";
+    }
+    const char* home = std::getenv("HOME");
+    return std::filesystem::path(home != nullptr ? home : ".") / ".local" / "share" /
+           "needlesteer" / "sessions";
 }
 
 std::filesystem::path newSessionPath(const std::filesystem::path& dir,

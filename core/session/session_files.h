@@ -21,6 +21,11 @@ std::string sessionFileName(std::time_t start, const std::string& scenario_name)
 std::filesystem::path newSessionPath(const std::filesystem::path& dir,
                                      const std::string& scenario_name);
 
+// The folder sessions go to unless told otherwise, for the console, the controller process
+// and `simulate`: $NEEDLESTEER_SESSION_DIR when set, else $XDG_DATA_HOME/needlesteer/sessions,
+// else ~/.local/share/needlesteer/sessions.
+std::filesystem::path defaultSessionFolder();
+
 // The session files directly in `dir`, oldest name first. Throws SessionError when `dir` is
 // not a folder.
 std::vector<std::filesystem::path> listSessionFiles(const std::filesystem::path& dir);

@@ -14,7 +14,7 @@
 
 // What the review mode shows of a session, without any widget: the frames' times for the
 // timeline and frame stepping, the frame and the telemetry sample of an instant, the plan
-// and scene in force at that instant, the events, and decimated plot series (the seed's
+// and scene in force at that instant, the events, and decimated plot series (the paper's
 // Figs. 9 and 10). The review widgets draw from it; tests check it directly.
 namespace needlesteer {
 

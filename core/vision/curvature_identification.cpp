@@ -15,7 +15,7 @@ namespace needlesteer::vision {
 namespace {
 
 // Geometric distance of each point to a circle written so that it stays well conditioned
-// down to a straight line (kappa -> 0), which the seed's low-steerability needle (radius
+// down to a straight line (kappa -> 0), which the paper's low-steerability needle (radius
 // about 250 mm over a 120 mm insertion) comes close to. Parameters (t, theta, kappa): the
 // circle passes through p0 = reference + t n, n = (cos theta, sin theta), with its centre
 // at p0 + n / kappa. For D = p - p0 and u = kappa^2 |D|^2 - 2 kappa D.n the distance is

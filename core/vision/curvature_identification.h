@@ -8,7 +8,7 @@
 
 // Identification of the natural curvature kappa_max (section VI-A): "a series of pure
 // insertions is performed ... for each insertion, a curve fitting optimization is done"
-// (the seed used Matlab's nlinfit, Gauss-Newton with Levenberg-Marquardt modifications);
+// (the paper used Matlab's nlinfit, Gauss-Newton with Levenberg-Marquardt modifications);
 // "the final estimated natural curvature is given by the mean of the obtained values".
 // Here each insertion's tip trajectory gets a geometric circle fit by Eigen's
 // Levenberg-Marquardt, with its residuals, its curvature's standard error, and a flag when

@@ -65,7 +65,7 @@ PlaneCalibration calibratePlane(const std::vector<std::vector<cv::Point2f>>& vie
                                 const PlaneCalibrationOptions& options = {});
 
 // The camera's resolution (mm per pixel) by least squares over the distances between
-// neighbouring corners: argmin_r sum (square_mm - r d_px)^2, as the seed did.
+// neighbouring corners: argmin_r sum (square_mm - r d_px)^2, as the paper did.
 double resolutionByLeastSquares(const std::vector<std::vector<cv::Point2f>>& views,
                                 const ChessboardSpec& spec);
 

@@ -6,7 +6,7 @@
 // The metric rectification of section VI-A: the homography that maps camera image pixels
 // to plane millimetres, and the rectified image the console shows, a metric view of the
 // phantom plane at a chosen px/mm whose top-left corner is the plane frame's origin
-// (DESIGN.md "Frames and units").
+// (docs/architecture.md, "Frames and units").
 namespace needlesteer::vision {
 
 // Pixel convention: OpenCV's, pixel centres at integer coordinates, so rectified pixel

@@ -10,7 +10,7 @@
 #include "core/vision/needle_detector.h"
 #include "core/vision/tip_kalman_filter.h"
 
-// Automatic tip tracking, the seed's stated future work (section IV-B: "this interface
+// Automatic tip tracking, the paper's stated future work (section IV-B: "this interface
 // could be replaced by an image processing module with object tracking"): from each
 // rectified frame, the tip configuration q_tip in plane millimetres with a confidence, for
 // the adaptive replanning exactly as an operator click. It combines the needle detector

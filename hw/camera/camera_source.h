@@ -7,7 +7,7 @@
 
 #include "core/vision/camera_frame.h"
 
-// The one camera interface (DESIGN.md "Hardware"): a live device, a recorded video or
+// The one camera interface (docs/architecture.md, "Libraries"): a live device, a recorded video or
 // image sequence, and the simulated camera are interchangeable implementations, chosen at
 // start-up (camera_factory.h). A source is opened by its constructor — which throws
 // CameraError with a message naming the device and what went wrong — and closed by its

@@ -71,12 +71,12 @@ std::optional<CommandName> commandNameFromString(const std::string& text) {
     return std::nullopt;
 }
 
-nlohmann::json ControllerLimits::toJson() const {
-    return {{"max_depth_mm", max_depth_mm},
-            {"min_segment_mm", min_segment_mm},
-            {"max_segments", max_segments},
-            {"min_duty_cycle", min_duty_cycle},
-            {"max_duty_cycle", max_duty_cycle}};
+nlohmann::json limitsToJson(const ControllerLimits& limits) {
+    return {{"max_depth_mm", limits.max_depth_mm},
+            {"min_segment_mm", limits.min_segment_mm},
+            {"max_segments", limits.max_segments},
+            {"min_duty_cycle", limits.min_duty_cycle},
+            {"max_duty_cycle", limits.max_duty_cycle}};
 }
 
 bool isValidCommandId(const std::string& id) {

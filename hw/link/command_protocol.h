@@ -5,7 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/planning/duty_cycle_schedule.h"
+#include "core/control/duty_cycle_schedule.h"
+#include "core/control/steering_rig.h"
 
 // The command protocol of the controller link: STRING messages named CMD_<id> whose text
 // is a JSON object {"name": COMMAND, ...}, each answered by a STRING named ACK_<id> with
@@ -24,16 +25,8 @@ struct Command {
     nlohmann::json body;  // the whole JSON object
 };
 
-// The controller's own bounds on what a console may command, whatever it sends.
-struct ControllerLimits {
-    double max_depth_mm = 150.0;  // insertion travel of the needle holder
-    double min_segment_mm = 0.1;  // shorter segments cannot be duty-cycled
-    int max_segments = DutyCycleSchedule::kCapacity;
-    double min_duty_cycle = 0.0;  // (2): DC = 0 is the natural curvature kappa_max
-    double max_duty_cycle = 1.0;  // (2): DC = 1 is straight
-
-    nlohmann::json toJson() const;
-};
+// The controller's own bounds (core/control/steering_rig.h), as the auth reply states them.
+nlohmann::json limitsToJson(const ControllerLimits& limits);
 
 // "CMD_<id>" -> id, when the device name has that form (id: 1 to 16 of [A-Za-z0-9]).
 std::optional<std::string> commandId(const std::string& device);
@@ -67,12 +60,8 @@ struct CommandReply {
 
 std::string formatReply(const CommandReply& reply);
 
-// The operator's (or the tracker's) measurement of the tip, `correct_tip`: the configuration
-// q = (x, y, phi) of section IV-A observed at an insertion depth. The model-predicted tip
-// restarts from it. Text: {"x_mm", "y_mm", "angle_deg", "depth_mm"}.
-struct TipCorrection {
-    double x_mm = 0.0, y_mm = 0.0, angle_rad = 0.0, depth_mm = 0.0;
-};
+// The operator's (or the tracker's) measurement of the tip, `correct_tip`
+// (core/control/steering_rig.h). Text: {"x_mm", "y_mm", "angle_deg", "depth_mm"}.
 nlohmann::json tipCorrectionToJson(const TipCorrection& correction);
 // Checks finite values, |x|, |y| within 1 m of the plane origin, depth within the limits.
 std::optional<TipCorrection> tipCorrectionFromJson(const nlohmann::json& json,

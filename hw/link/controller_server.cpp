@@ -9,7 +9,7 @@
 
 namespace needlesteer::link {
 
-ControllerServer::ControllerServer(SteeringBackend& backend, ControllerServerConfig config)
+ControllerServer::ControllerServer(SteeringRig& backend, ControllerServerConfig config)
     : config_(std::move(config)),
       service_(backend, config_.service),
       epoch_(std::chrono::steady_clock::now()) {}

@@ -26,7 +26,7 @@ struct ControllerServerConfig {
 
 class ControllerServer {
   public:
-    ControllerServer(SteeringBackend& backend, ControllerServerConfig config);
+    ControllerServer(SteeringRig& backend, ControllerServerConfig config);
 
     // Binds the listening socket; false with `error` when it cannot.
     bool open(std::string& error);

@@ -49,7 +49,7 @@ constexpr const char* kAuthFirst =
 
 }  // namespace
 
-ControllerService::ControllerService(SteeringBackend& backend, ControllerServiceConfig config)
+ControllerService::ControllerService(SteeringRig& backend, ControllerServiceConfig config)
     : backend_(backend), config_(std::move(config)) {
     drained_.reserve(4096);
 }
@@ -219,7 +219,7 @@ void ControllerService::handleCommand(const Command& command, double now) {
         last_valid_ = now;
         reply.ok = true;
         reply.details = {{"controller", config_.identity},
-                         {"limits", backend_.limits().toJson()},
+                         {"limits", limitsToJson(backend_.limits())},
                          {"heartbeat_hz", 1.0 / kHeartbeatPeriodS},
                          {"link_timeout_s", config_.link_timeout_s},
                          {"telemetry_hz", config_.telemetry_rate_hz}};
@@ -375,7 +375,7 @@ void ControllerService::sendStatus() {
     if (!connected_ || !authenticated_) {
         return;
     }
-    const BackendStatus backend = backend_.status();
+    const RigStatus backend = backend_.status();
     StatusBody body;
     body.code = static_cast<int>(statusCodeOf(state_));
     body.subcode = backend.fault_flags;
@@ -395,7 +395,7 @@ void ControllerService::sendStatus() {
 
 void ControllerService::tick(double now) {
     now_ = now;
-    const BackendStatus backend = backend_.status();
+    const RigStatus backend = backend_.status();
     if (backend.fault_flags != 0 && state_ != ControllerState::Fault) {
         hold(ControllerState::Fault,
              "rig fault: " + (backend.fault.empty()

@@ -4,17 +4,17 @@
 #include <string>
 #include <vector>
 
+#include "core/control/steering_rig.h"
 #include "hw/link/command_protocol.h"
 #include "hw/link/controller_state.h"
 #include "hw/link/heartbeat.h"
 #include "hw/link/message_reader.h"
-#include "hw/link/steering_backend.h"
 
 // The controller side of the link, without sockets or clocks: it takes decoded messages
-// and the time, drives a SteeringBackend, and queues the messages to send. The socket
-// loop (controller_server.h) feeds it; tests step it directly.
+// and the time, drives a SteeringRig (core/control/steering_rig.h), and queues the messages to
+// send. The socket loop (controller_server.h) feeds it; tests step it directly.
 //
-// Rules it enforces (issue 8): the first message of a connection must be `auth` (with the
+// Rules it enforces: the first message of a connection must be `auth` (with the
 // token when one is configured), anything else closes the connection; a command invalid
 // in the current state is refused with a reason; schedules are bounded by the backend's
 // limits; with no valid message for 0.5 s the motion is held (LINK_LOST) and only an
@@ -34,7 +34,7 @@ struct ControllerServiceConfig {
 
 class ControllerService {
   public:
-    ControllerService(SteeringBackend& backend, ControllerServiceConfig config);
+    ControllerService(SteeringRig& backend, ControllerServiceConfig config);
 
     // The reader policy for the controller's connections: what a console may send.
     static ReaderPolicy readerPolicy();
@@ -72,7 +72,7 @@ class ControllerService {
     void closeWith(const std::string& why);
     void event(const std::string& line);
 
-    SteeringBackend& backend_;
+    SteeringRig& backend_;
     ControllerServiceConfig config_;
 
     ControllerState state_ = ControllerState::Idle;

@@ -23,7 +23,7 @@ struct Endpoint {
 std::optional<Endpoint> parseEndpoint(const std::string& text, std::string& error);
 
 // True when `host` names only this machine: 127.0.0.0/8, ::1 or `localhost`. Listening
-// anywhere else exposes the robot to the network and needs a token (issue 8, Security).
+// anywhere else exposes the robot to the network and needs a token (Security).
 bool isLoopback(const std::string& host);
 
 }  // namespace needlesteer::link

@@ -6,7 +6,7 @@
 
 #include "hw/link/message_types.h"
 
-// Liveness of the link (issue 8): each side sends a STATUS "Heartbeat" at 4 Hz and treats
+// Liveness of the link: each side sends a STATUS "Heartbeat" at 4 Hz and treats
 // the peer as silent when no valid message has arrived for 0.5 s. A heartbeat also echoes
 // the last sequence number heard from the peer and how long ago it arrived, so that either
 // side measures the round trip without an extra message (as NTP does):

@@ -13,9 +13,9 @@
 
 #include <Eigen/Core>
 
+#include "core/control/duty_cycle_schedule.h"
 #include "core/control/telemetry.h"
 #include "core/geometry/configuration.h"
-#include "core/planning/duty_cycle_schedule.h"
 #include "hw/link/command_protocol.h"
 #include "hw/link/controller_state.h"
 #include "hw/link/endpoint.h"

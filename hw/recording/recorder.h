@@ -19,7 +19,7 @@
 
 // The session recorder: a thread named "recorder" that takes telemetry, events and camera
 // frames from their producers and writes them to one session database in batched
-// transactions (DESIGN.md "What runs where"). The producers never wait on the disk:
+// transactions (docs/architecture.md, "Threads"). The producers never wait on the disk:
 //  - the control thread pushes telemetry into a fixed-size lock-free SPSC channel (no lock,
 //    no allocation; a full channel counts a drop);
 //  - events (GUI, planner worker, simulator) and frames (camera thread) go through small

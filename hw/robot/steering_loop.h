@@ -2,9 +2,10 @@
 
 #include <cstdint>
 
+#include "core/control/duty_cycle_schedule.h"
 #include "core/control/steering_cycle.h"
+#include "core/control/steering_rig.h"
 #include "core/control/telemetry.h"
-#include "core/planning/duty_cycle_schedule.h"
 #include "hw/robot/robot.h"
 #include "hw/rt/realtime_loop.h"
 #include "hw/rt/spsc_channel.h"
@@ -20,15 +21,9 @@
 // (an SPSC queue the console and the recorder drain).
 namespace needlesteer {
 
-// A tip observation as a trivially copyable message (plane mm, rad).
-struct TipObservationMessage {
-    double x_mm = 0.0, y_mm = 0.0, angle_rad = 0.0;
-    double depth_mm = 0.0;
-};
-
 struct SteeringChannels {
     LatestValue<DutyCycleSchedule> schedule;
-    LatestValue<TipObservationMessage> tip;
+    LatestValue<TipCorrection> tip;
     SpscChannel<SteeringCommand, 64> commands;
     SpscChannel<TelemetrySample, 4096> telemetry;  // 4 s at 1 kHz
 };

@@ -10,8 +10,8 @@
 #include "hw/rt/latency_histogram.h"
 #include "hw/rt/loop_clock.h"
 
-// The real-time loop runner (DESIGN.md "Threads"): a dedicated std::thread that wakes on
-// absolute deadlines (clock_nanosleep TIMER_ABSTIME) at a fixed rate, default 1 kHz, and runs
+// The real-time loop runner (docs/architecture.md, "Threads"): a dedicated std::thread that wakes
+// on absolute deadlines (clock_nanosleep TIMER_ABSTIME) at a fixed rate, default 1 kHz, and runs
 // one task cycle per wake-up. SCHED_FIFO and mlockall when the system permits them, one clear
 // warning when it does not. Nothing in the cycle allocates or locks; statistics are atomics
 // any thread may read.

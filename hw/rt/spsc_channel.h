@@ -7,8 +7,8 @@
 #include <type_traits>
 
 // A bounded, lock-free, allocation-free single-producer/single-consumer ring buffer: the
-// only way data crosses into and out of the control thread (DESIGN.md "Threads"). Exactly
-// one thread may call the producer side (tryPush) and one the consumer side (tryPop,
+// only way data crosses into and out of the control thread (docs/architecture.md, "Threads").
+// Exactly one thread may call the producer side (tryPush) and one the consumer side (tryPop,
 // drain). Capacity is a power of two; one slot is never used to tell full from empty.
 namespace needlesteer {
 

@@ -117,7 +117,7 @@ TEST_F(CalibrationWizardTest, WalksFromTheChessboardToASavedCalibrationInForce) 
     std::printf("rectification RMS %.3f mm, resolution %.4f mm/px\n", rms,
                 wizard->draft().fit.resolution_mm_per_px);
     EXPECT_GT(rms, 0.0);
-    EXPECT_LT(rms, 0.2);  // issue 5: under 0.2 mm
+    EXPECT_LT(rms, 0.2);  // under 0.2 mm
     picture(wizard, "calibration-wizard-rectification.png");
     QTest::mouseClick(next(wizard), Qt::LeftButton);
 
@@ -132,7 +132,7 @@ TEST_F(CalibrationWizardTest, WalksFromTheChessboardToASavedCalibrationInForce) 
     const double kappa = wizard->draft().curvature->kappa_max_per_mm;
     std::printf("identified kappa_max %.5f 1/mm (truth 0.0035): %s\n", kappa,
                 curvature->resultText().toUtf8().constData());
-    EXPECT_NEAR(kappa, 0.0035, 0.03 * 0.0035);  // issue 5: within 3%
+    EXPECT_NEAR(kappa, 0.0035, 0.03 * 0.0035);  // within 3%
     EXPECT_EQ(wizard->draft().curvature->used, 5);
     picture(wizard, "calibration-wizard-curvature.png");
     QTest::mouseClick(next(wizard), Qt::LeftButton);

@@ -10,10 +10,11 @@
 #include <QTest>
 
 #include "app/console/main_window.h"
-#include "app/console/simulated_rig_session.h"
 #include "core/common/angles.h"
 #include "core/session/session_files.h"
 #include "core/session/session_reader.h"
+#include "hw/robot/local_rig.h"
+#include "tests/support/console_helpers.h"
 #include "tests/support/gui_helpers.h"
 
 // Full simulated insertions driven through the real main window with mouse and keys: the
@@ -67,16 +68,14 @@ class InsertionTest : public ::testing::Test {
     void key(int k, Qt::KeyboardModifiers m = Qt::NoModifier) {
         QTest::keyClick(view(), static_cast<Qt::Key>(k), m);
     }
-    SimulatedRigSession* rig() const {
-        return dynamic_cast<SimulatedRigSession*>(window->procedure()->rig());
-    }
+    LocalRig* rig() const { return dynamic_cast<LocalRig*>(window->procedure()->rig()); }
     double depth() const {
         const auto& s = window->procedure()->digest().latest();
         return s ? s->insertion_depth_mm : 0.0;
     }
     // The operator's click: press on the tip the image shows, drag 40 px along the needle.
     void correctTipWhereTheImageShowsIt() {
-        const auto seen = rig()->observedTip();
+        const auto seen = test::imageTip(*window);
         ASSERT_TRUE(seen.has_value());
         key(Qt::Key_K);
         const QPoint from = at(seen->position.x(), seen->position.y());
@@ -121,7 +120,7 @@ class InsertionTest : public ::testing::Test {
 
 TEST_F(InsertionTest, TwoTipCorrectionsBringTheNeedleToTheTarget) {
     open(fastRig());
-    // Every insertion is recorded without being asked (issue 7): into a scratch folder here.
+    // Every insertion is recorded without being asked: into a scratch folder here.
     const auto sessions =
         std::filesystem::temp_directory_path() /
         ("needlesteer-insertion-test-" + std::to_string(QCoreApplication::applicationPid()));
@@ -179,7 +178,7 @@ TEST_F(InsertionTest, TwoTipCorrectionsBringTheNeedleToTheTarget) {
     std::filesystem::remove_all(sessions);
     EXPECT_EQ(window->dutyCyclePlot()->markerCount(), 2);
     EXPECT_EQ(rig()->telemetryDropped(), 0u);
-    const Configuration tip = *rig()->observedTip();
+    const Configuration tip = *test::imageTip(*window);
     const double error = (tip.position - target).norm();
     std::printf("final error %.2f mm after %d corrections and %d replans, depth %.1f mm\n", error,
                 window->procedure()->tipUpdates(), window->procedure()->replans(), depth());
@@ -194,7 +193,7 @@ TEST_F(InsertionTest, EscapeStopsTheMotionWithinOneControlCycle) {
     RigConfig config;  // real time: the real-time loop thread at 1 kHz
     open(config);
     planAndStart();
-    ASSERT_EQ(rig()->simulationSpeed(), 1.0);
+    ASSERT_EQ(window->rigConfig().robot.simulation_speed, 1.0);
     // Wait until the needle is really moving: inserting and spinning.
     QTRY_VERIFY_WITH_TIMEOUT(!samples.empty() && samples.back().nu_mm_s > 0.0 && depth() > 0.2,
                              10000);

@@ -7,9 +7,9 @@
 #include <QToolButton>
 
 #include "app/console/main_window.h"
-#include "app/sim/closed_loop_simulation.h"
 #include "core/common/angles.h"
 #include "core/common/version.h"
+#include "sim/closed_loop_simulation.h"
 #include "tests/support/gui_helpers.h"
 #include "tests/support/sample_scenario.h"
 #include "widgets/review/review_window.h"

@@ -1,4 +1,4 @@
-// The planner watchdog (issue 9): a planner that hangs - fault injection by a backend that
+// The planner watchdog in the console: a planner that hangs - fault injection by a backend that
 // never answers - is reported within twice its time limit plus a second; before an
 // insertion Plan can be pressed again, during one the plan in force stays and the needle
 // keeps following it.
@@ -11,18 +11,24 @@
 #include <QStandardPaths>
 #include <QTest>
 
-#include "app/console/arc_rrt_backend.h"
 #include "app/console/main_window.h"
+#include "core/procedure/arc_rrt_backend.h"
 
 namespace needlesteer::console {
 namespace {
 
 // Plans the initial path for real; each request of a kind in `hang` blocks, ignoring its
 // cancel flag, until the test releases it (a planner stuck in a loop).
+ArcRrtBackendOptions depthCap() {
+    ArcRrtBackendOptions options;
+    options.depth_cap_mm = 250.0;
+    return options;
+}
+
 class HangingBackend : public PlanningBackend {
   public:
     HangingBackend(std::shared_ptr<std::atomic<bool>> release, bool hang_initial)
-        : release_(std::move(release)), hang_initial_(hang_initial), real_(250.0) {}
+        : release_(std::move(release)), hang_initial_(hang_initial), real_(depthCap()) {}
     PlanOutcome plan(const PlanRequest& request, const std::atomic<bool>& cancel) override {
         const bool hang = request.kind == PlanRequest::Kind::Adaptive || hang_initial_;
         if (!hang) {

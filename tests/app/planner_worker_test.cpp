@@ -47,22 +47,32 @@ class ProbeBackend : public PlanningBackend {
     Probe* probe_;
 };
 
-PlanRequest requestWithDepth(double depth) {
+PlanRequest requestWithDepth(std::uint64_t id, double depth) {
     PlanRequest r;
+    r.id = id;
     r.kind = PlanRequest::Kind::Adaptive;
     r.depth_mm = depth;
     return r;
 }
 
+// The answers waiting for the procedure's next step.
+std::vector<PlanOutcome> answers(PlannerThread& planner) {
+    std::vector<PlanOutcome> out;
+    planner.takeAnswers(0.0, out);
+    return out;
+}
+
 TEST(PlannerThread, AnswersOnTheGuiThreadTaggedWithTheRequestId) {
     Probe probe;
     PlannerThread planner(std::make_unique<ProbeBackend>(&probe));
-    QSignalSpy spy(&planner, &PlannerThread::planned);
-    const std::uint64_t id = planner.request(requestWithDepth(42.0));
+    QSignalSpy spy(&planner, &PlannerThread::answered);
+    planner.request(requestWithDepth(1, 42.0));
     EXPECT_TRUE(planner.busy());
     ASSERT_TRUE(spy.wait(5000));
-    const auto outcome = spy[0][0].value<PlanOutcome>();
-    EXPECT_EQ(outcome.request_id, id);
+    const std::vector<PlanOutcome> got = answers(planner);
+    ASSERT_EQ(got.size(), 1U);
+    const PlanOutcome& outcome = got[0];
+    EXPECT_EQ(outcome.request_id, 1U);
     EXPECT_EQ(outcome.kind, PlanRequest::Kind::Adaptive);
     EXPECT_EQ(outcome.path_length_mm, 42.0);
     EXPECT_FALSE(planner.busy());
@@ -72,16 +82,18 @@ TEST(PlannerThread, AnswersOnTheGuiThreadTaggedWithTheRequestId) {
 TEST(PlannerThread, ANewerRequestCancelsTheRunningOneAndOnlyItsAnswerArrives) {
     Probe probe;
     PlannerThread planner(std::make_unique<ProbeBackend>(&probe));
-    QSignalSpy spy(&planner, &PlannerThread::planned);
-    planner.request(requestWithDepth(-1.0));  // runs until cancelled
+    QSignalSpy spy(&planner, &PlannerThread::answered);
+    planner.request(requestWithDepth(1, -1.0));  // runs until cancelled
     QTRY_VERIFY_WITH_TIMEOUT(probe.running.load(), 5000);
-    planner.request(requestWithDepth(-1.0));  // queued behind it, superseded before it runs
-    const std::uint64_t last = planner.request(requestWithDepth(7.0));
+    planner.request(requestWithDepth(2, -1.0));  // queued behind it, superseded before it runs
+    planner.request(requestWithDepth(3, 7.0));
     ASSERT_TRUE(spy.wait(5000));
     QTest::qWait(50);  // nothing else may follow
     ASSERT_EQ(spy.count(), 1);
-    EXPECT_EQ(spy[0][0].value<PlanOutcome>().request_id, last);
-    EXPECT_EQ(spy[0][0].value<PlanOutcome>().path_length_mm, 7.0);
+    const std::vector<PlanOutcome> got = answers(planner);
+    ASSERT_EQ(got.size(), 1U);
+    EXPECT_EQ(got[0].request_id, 3U);
+    EXPECT_EQ(got[0].path_length_mm, 7.0);
     EXPECT_EQ(probe.cancelled.load(), 1);
     EXPECT_EQ(probe.calls.load(), 2);  // the superseded queued request never ran
 }
@@ -89,13 +101,14 @@ TEST(PlannerThread, ANewerRequestCancelsTheRunningOneAndOnlyItsAnswerArrives) {
 TEST(PlannerThread, CancelStopsTheRunningRequestAndNoAnswerArrives) {
     Probe probe;
     PlannerThread planner(std::make_unique<ProbeBackend>(&probe));
-    QSignalSpy spy(&planner, &PlannerThread::planned);
-    planner.request(requestWithDepth(-1.0));
+    QSignalSpy spy(&planner, &PlannerThread::answered);
+    planner.request(requestWithDepth(1, -1.0));
     QTRY_VERIFY_WITH_TIMEOUT(probe.running.load(), 5000);
     planner.cancel();
     QTRY_VERIFY_WITH_TIMEOUT(probe.cancelled.load() == 1, 5000);
     QTest::qWait(50);
     EXPECT_EQ(spy.count(), 0);
+    EXPECT_TRUE(answers(planner).empty());
     EXPECT_FALSE(planner.busy());
 }
 
@@ -103,7 +116,7 @@ TEST(PlannerThread, DestroyingItWhilePlanningCancelsAndJoins) {
     Probe probe;
     {
         PlannerThread planner(std::make_unique<ProbeBackend>(&probe));
-        planner.request(requestWithDepth(-1.0));
+        planner.request(requestWithDepth(1, -1.0));
         QTRY_VERIFY_WITH_TIMEOUT(probe.running.load(), 5000);
     }
     EXPECT_EQ(probe.cancelled.load(), 1);

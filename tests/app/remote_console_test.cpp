@@ -1,4 +1,4 @@
-// The console on the two-computer setup (issue 8): robot.backend "remote" drives a real
+// The console on the two-computer setup: robot.backend "remote" drives a real
 // needlesteer-controller process on 127.0.0.1 over the OpenIGTLink link - the same window,
 // the same plan, Start, recording - and pauses with a clear notice when the controller dies.
 #include <filesystem>

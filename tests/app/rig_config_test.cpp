@@ -3,10 +3,10 @@
 
 #include <gtest/gtest.h>
 
-#include "app/cli/arguments.h"
+#include "app/args/arguments.h"
 #include "app/console/console_options.h"
-#include "app/console/rig_config.h"
 #include "app/console/settings_dialog.h"
+#include "hw/config/rig_config.h"
 
 namespace needlesteer::console {
 namespace {

@@ -1,4 +1,4 @@
-// The console serving 3D Slicer (issue 8, docs/slicer.md): with slicer.listen set, a client
+// The console serving 3D Slicer (docs/slicer.md): with slicer.listen set, a client
 // written against the plain OpenIGTLink library - as Slicer's OpenIGTLinkIF is - receives the
 // planned target, the model's tip pose during an insertion and the rectified camera frame.
 #include <igtlClientSocket.h>

@@ -1,4 +1,4 @@
-// Where the tip is (issue 9): during an insertion the console watches its belief of the tip
+// Where the tip is: during an insertion the console watches its belief of the tip
 // (the model tip, restarted by every correction). Outside the workspace or inside an
 // obstacle the motion stops with a latched fault; inside an obstacle's safety margin the
 // operator is warned once. The cases are made by editing the scene under the needle.

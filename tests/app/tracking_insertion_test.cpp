@@ -1,3 +1,4 @@
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -8,9 +9,9 @@
 #include <QTest>
 
 #include "app/console/main_window.h"
-#include "app/console/simulated_rig_session.h"
 #include "core/session/session_files.h"
 #include "core/session/session_reader.h"
+#include "hw/robot/local_rig.h"
 #include "tests/support/console_helpers.h"
 #include "widgets/common/core_metatypes.h"
 
@@ -54,9 +55,7 @@ class TrackingInsertionTest : public ::testing::Test {
         }
         std::filesystem::remove_all(sessions);
     }
-    SimulatedRigSession* rig() const {
-        return dynamic_cast<SimulatedRigSession*>(window->procedure()->rig());
-    }
+    LocalRig* rig() const { return dynamic_cast<LocalRig*>(window->procedure()->rig()); }
     void insertToTheEnd() {
         QTRY_VERIFY_WITH_TIMEOUT(window->camera()->isOpen(), 20000);
         ASSERT_NO_FATAL_FAILURE(test::planAndStart(*window));
@@ -67,7 +66,7 @@ class TrackingInsertionTest : public ::testing::Test {
             << window->noticeBanner()->text().toStdString();
     }
     double finalErrorOnTheImage() const {
-        const Configuration tip = *rig()->observedTip();
+        const Configuration tip = *test::imageTip(*window);
         return (tip.position - window->document()->scenario().target.position).norm();
     }
 
@@ -169,9 +168,9 @@ TEST_F(TrackingInsertionTest, ACameraThatStopsSendingFramesPausesATrackedInserti
     QTRY_VERIFY_WITH_TIMEOUT(window->procedure()->phase() == RunPhase::Paused, 5000);
     const qint64 detected_ms = since_freeze.elapsed();
     std::printf("camera stall detected after %lld ms\n", static_cast<long long>(detected_ms));
-    EXPECT_GE(detected_ms, ProcedureController::kCameraStallMs - 100);  // not before the limit
-    EXPECT_LT(detected_ms,
-              ProcedureController::kCameraStallMs + 2500);  // + frames in flight, one tick
+    const qint64 limit_ms = std::lround(ProcedurePolicy{}.camera_stall_s * 1000.0);
+    EXPECT_GE(detected_ms, limit_ms - 100);   // not before the limit
+    EXPECT_LT(detected_ms, limit_ms + 2500);  // + frames in flight, one step
     EXPECT_NE(window->noticeBanner()->text().indexOf(QStringLiteral("camera")), -1)
         << window->noticeBanner()->text().toStdString();
     // Paused means no motion: once the telemetry shows the stop (the GUI drains it behind the

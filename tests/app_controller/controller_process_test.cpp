@@ -164,7 +164,7 @@ TEST(ControllerProcess, SigtermHoldsTheMotionTellsTheConsoleAndExitsZero) {
     std::remove(log.c_str());
 }
 
-// The controller's own recording (issue 7) survives its death: killed with SIGKILL mid-
+// The controller's own recording survives its death: killed with SIGKILL mid-
 // insertion, the session is readable up to its last batch and marked interrupted; a
 // SIGTERM ends it cleanly, complete, with the link's event lines in it.
 TEST(ControllerProcess, ItsSessionSurvivesSigkillAndEndsCompleteOnSigterm) {

@@ -16,8 +16,8 @@
 #include "core/session/session_reader.h"
 #include "hw/link/remote_rig.h"
 #include "hw/robot/robot.h"
-#include "hw/robot/simulated_rig.h"
 #include "hw/robot/steering_loop.h"
+#include "hw/simulated/simulated_rig.h"
 #include "tests/app_controller/controller_process.h"
 
 namespace needlesteer::controller {
@@ -109,7 +109,7 @@ TEST(ControllerEndToEnd, ARemoteInsertionReachesTheSameFinalErrorAsInProcess) {
     }
     EXPECT_TRUE(rig.insertionComplete());  // STATUS Controller FINISHED reached the console
 
-    // The controller recorded the insertion by itself (issue 7): one complete session with
+    // The controller recorded the insertion by itself: one complete session with
     // the console's schedule, the start and end, and every control cycle up to the end.
     const auto saved =
         controller.waitForLine(R"(session saved: (.*) \((\d+) samples, (\d+) dropped\))", 10.0);

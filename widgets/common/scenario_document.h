@@ -13,7 +13,7 @@ namespace needlesteer::widgets {
 enum class ScenarioPart { Workspace, Obstacles, Entry, Target, Margin, Needle, Whole };
 
 // The scenario being edited in the console: the operator's workspace, obstacles, entry and
-// target of the seed's initialisation step (section VI-A). Every edit goes through an
+// target of the paper's initialisation step (section VI-A). Every edit goes through an
 // undoable command on the document's QUndoStack; replacing the whole scenario (open, new)
 // clears the history, since undoing across files would surprise an operator.
 class ScenarioDocument : public QObject {

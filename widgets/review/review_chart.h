@@ -8,7 +8,7 @@
 
 #include "core/session/session_replay.h"
 
-// A recorded signal plot of the review (the seed's Figs. 9 and 10): whole decimated series
+// A recorded signal plot of the review (the paper's Figs. 9 and 10): whole decimated series
 // drawn once, vertical markers at chosen instants (operator updates), and a cursor line that
 // follows the replay clock. Moving the cursor moves two points, never the data.
 namespace needlesteer::review {

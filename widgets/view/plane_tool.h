@@ -5,7 +5,7 @@
 
 namespace needlesteer::widgets {
 
-// The click tools of the plane view: the seed's initialisation step (workspace, obstacles,
+// The click tools of the plane view: the paper's initialisation step (workspace, obstacles,
 // entry point and angle, target) and, during the insertion, the tip correction that feeds
 // the adaptive replanning (section IV-B).
 enum class PlaneTool {

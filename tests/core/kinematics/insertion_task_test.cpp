@@ -159,7 +159,7 @@ TEST(VerticalPoseSolver, FindsTheNeedleVerticalAbovePoints) {
         const Eigen::Isometry3d t = arm.fkm(s.q).toTransform();
         EXPECT_LT((t.translation() - target).norm(), 1e-12);
         EXPECT_NEAR(t.linear().col(2).z(), -1.0, 1e-12);
-        EXPECT_EQ(s.q(5), 0.0);  // joint 6 stays where the seed put it
+        EXPECT_EQ(s.q(5), 0.0);  // joint 6 stays where the paper put it
         EXPECT_LT(s.iterations, 50);
     }
 }

@@ -45,7 +45,7 @@ INSTANTIATE_TEST_SUITE_P(Examples, ExamplePlans,
 
 TEST(ArcRrtPlanner, PaperSingleArcIsTheDirectArcComputedByHand) {
     PlanningProblem p = exampleProblem("paper-single-arc");
-    p.settings.approach = PlanApproach::arc;  // the seed's single arc
+    p.settings.approach = PlanApproach::arc;  // the paper's single arc
     const PlanResult r = ArcRrtPlanner().solve(p);
     ASSERT_TRUE(r.success);
     ASSERT_EQ(r.plan.arcs.size(), 1U);

@@ -357,7 +357,8 @@ TEST_F(ControllerServiceTest, RigFaultAndEndOfScheduleHoldTheRobot) {
     EXPECT_FALSE(backend.moving);
     EXPECT_EQ(ask("4", R"({"name":"reset"})").state, "IDLE");
 
-    backend.status_value = BackendStatus{false, 0x4, "joint 3 following error"};
+    backend.status_value.fault_flags = 0x4;
+    backend.status_value.fault = "joint 3 following error";
     service.tick(t);
     EXPECT_EQ(service.state(), ControllerState::Fault);
     bool reported = false;

@@ -6,21 +6,21 @@
 #include <string>
 #include <vector>
 
-#include "hw/link/steering_backend.h"
+#include "core/control/steering_rig.h"
 
-// A SteeringBackend double for the link's tests: it records what it was told, and (when
+// A SteeringRig double for the link's tests: it records what it was told, and (when
 // `simulate` is on) inserts at a constant 5 mm/s on the wall clock while running, one
 // telemetry sample per millisecond, so a socket test sees telemetry and a finished
 // insertion. It knows nothing of needles: the control engineer's rig does that.
 namespace needlesteer::link::testing {
 
-class FakeBackend : public SteeringBackend {
+class FakeBackend : public SteeringRig {
   public:
     ControllerLimits limits_value;
     int loads = 0, starts = 0, holds = 0, resumes = 0, resets = 0;
     bool moving = false;
     bool refuse_start = false;
-    BackendStatus status_value;
+    RigStatus status_value;
     std::vector<TelemetrySample> pending;  // handed out by drainTelemetry
     DutyCycleSchedule loaded;
     std::vector<TipCorrection> corrections;
@@ -28,6 +28,8 @@ class FakeBackend : public SteeringBackend {
     double speed_mm_s = 5.0;
     double depth_mm = 0.0;
 
+    std::string description() const override { return "fake backend"; }
+    double telemetryRateHz() const override { return 1000.0; }
     ControllerLimits limits() const override { return limits_value; }
     bool loadSchedule(const DutyCycleSchedule& schedule, std::string&) override {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -71,9 +73,9 @@ class FakeBackend : public SteeringBackend {
         depth_mm = 0.0;
         return true;
     }
-    BackendStatus status() const override {
+    RigStatus status() const override {
         std::lock_guard<std::mutex> lock(mutex_);
-        BackendStatus s = status_value;
+        RigStatus s = status_value;
         if (simulate && loaded.count > 0 && depth_mm >= loaded.endDepthMm()) {
             s.insertion_done = true;
         }

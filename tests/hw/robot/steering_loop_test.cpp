@@ -6,7 +6,7 @@
 
 #include "core/control/faults.h"
 #include "hw/rt/realtime_loop.h"
-#include "tests/hw/robot/rig_harness.h"
+#include "tests/support/rig_harness.h"
 
 namespace needlesteer {
 namespace {
@@ -117,7 +117,7 @@ TEST(SteeringLoop, CommandsAndSchedulesArriveThroughTheChannels) {
     h.runFor(1.0);
     EXPECT_GT(h.cycle.depthMm(), paused_depth + 0.5);
     // A tip observation restarts the model tip.
-    TipObservationMessage tip;
+    TipCorrection tip;
     tip.x_mm = 45.0;
     tip.y_mm = 9.0;
     tip.angle_rad = 1.5;

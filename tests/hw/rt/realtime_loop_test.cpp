@@ -172,7 +172,7 @@ TEST(RealtimeLoop, RunsOnItsOwnThreadAndStops) {
     }
 }
 
-// The repeated-overrun policy (issue 9): a cycle whose own work outlasts its period now and
+// The repeated-overrun policy: a cycle whose own work outlasts its period now and
 // then is tolerated; more than work_overrun_limit of them within the window flags the task,
 // from the next cycle on, for good. Late wake-ups (the scheduler's) do not count.
 TEST(RealtimeLoop, RepeatedWorkOverrunsFlagTheTaskAndOccasionalOnesDoNot) {

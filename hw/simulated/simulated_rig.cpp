@@ -1,0 +1,106 @@
+#include "hw/simulated/simulated_rig.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "core/common/angles.h"
+#include "core/kinematics/vertical_pose_solver.h"
+#include "core/kinematics/viper_s650.h"
+
+namespace needlesteer {
+namespace {
+
+SerialManipulator armWithHolder(double tool_length_m) {
+    SerialManipulator arm = viperS650();
+    arm.setToolFrame(DualQuaternion::fromTranslation({0.0, 0.0, tool_length_m}));
+    return arm;
+}
+
+JointVector findHome(const SerialManipulator& arm, const SimulatedRigOptions& options) {
+    // The holder straight above the entry point by the needle's free length.
+    const Eigen::Vector3d holder =
+        options.entry_base_m + Eigen::Vector3d(0.0, 0.0, options.needle_length_m);
+    JointVector seed = verticalPoseSeed(holder);
+    seed(5) = options.home_joint6_rad;
+    const VerticalPoseSolution s = solveVerticalPose(arm, holder, seed);
+    if (!s.converged) {
+        std::ostringstream m;
+        m << "simulated rig: no home pose puts the needle vertical above the entry point ("
+          << options.entry_base_m.transpose() << ") m; residual " << s.residual
+          << (s.joint_outside_limits >= 0
+                  ? ", joint " + std::to_string(s.joint_outside_limits + 1) + " beyond its limits"
+                  : std::string());
+        throw std::runtime_error(m.str());
+    }
+    return s.q;
+}
+
+SimulatedViperOptions viperAt(SimulatedViperOptions options, const JointVector& home) {
+    options.initial_position = home;
+    return options;
+}
+
+TissueOptions tissueFor(const Scenario& scenario, TissueOptions options) {
+    if (!(options.dc_window_mm > 0.0)) {
+        options.dc_window_mm = scenario.duty_cycle.delta_s_mm;
+    }
+    return options;
+}
+
+}  // namespace
+
+SimulatedRig::SimulatedRig(const Scenario& scenario, const SimulatedRigOptions& options)
+    : scenario_(scenario),
+      arm_(armWithHolder(options.tool_length_m)),
+      plane_(scenario.entry, options.entry_base_m, options.image_x_base),
+      home_(findHome(arm_, options)),
+      viper_(arm_, viperAt(options.viper, home_)),
+      tissue_(scenario, plane_, tissueFor(scenario, options.tissue)) {
+    tissue_.reset(trueHolderPose());
+    positions_ = viper_.positions();
+}
+
+Eigen::Isometry3d SimulatedRig::trueHolderPose() const {
+    return arm_.fkm(viper_.truePositions()).toTransform();
+}
+
+SteeringConfig SimulatedRig::steeringConfig() const {
+    SteeringConfig c;
+    c.duty_cycle.omega_ref_rad_s = degToRad(scenario_.duty_cycle.omega_ref_deg_s);
+    c.duty_cycle.delta_s_mm = scenario_.duty_cycle.delta_s_mm;
+    c.duty_cycle.turns_per_cycle = scenario_.duty_cycle.turns_per_cycle;
+    c.duty_cycle.joint6_lower_rad = arm_.joint(5).lower_limit;
+    c.duty_cycle.joint6_upper_rad = arm_.joint(5).upper_limit;
+    c.max_depth_mm = scenario_.needle.max_depth_mm;
+    c.kappa_max_per_mm = scenario_.needle.kappa_max_per_mm;
+    c.entry = scenario_.entry;
+    return c;
+}
+
+bool SimulatedRig::read(double t, double dt) {
+    const bool ok = viper_.read(t, dt);
+    const double elapsed = started_ ? t - last_t_ : 0.0;
+    last_t_ = t;
+    started_ = true;
+    tissue_.update(trueHolderPose(), elapsed);
+    positions_ = viper_.positions();
+    faults_.store(viper_.faults(), std::memory_order_release);
+    return ok;
+}
+
+bool SimulatedRig::write(double t, double dt) {
+    viper_.commands() = commands_;
+    return viper_.write(t, dt);
+}
+
+void SimulatedRig::emergencyStop() noexcept {
+    viper_.emergencyStop();
+    faults_.fetch_or(robotFaultBit(RobotFault::EmergencyStop), std::memory_order_acq_rel);
+}
+
+void SimulatedRig::releaseEmergencyStop() {
+    viper_.releaseEmergencyStop();
+    faults_.store(viper_.faults(), std::memory_order_release);
+}
+
+}  // namespace needlesteer

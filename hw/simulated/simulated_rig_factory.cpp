@@ -1,0 +1,145 @@
+#include "hw/simulated/simulated_rig_factory.h"
+
+#include <algorithm>
+#include <sstream>
+#include <stdexcept>
+
+#include "core/common/angles.h"
+
+namespace needlesteer {
+
+namespace {
+
+PidGains gains(const PidTriple& g) {
+    return PidGains{g.kp, g.ki, g.kd};
+}
+
+// Publishes the simulated truth the camera films after every control cycle, without locking
+// or allocating: the true tip, the controller's own depth and duty cycle (the tracker's prior
+// at the capture instant), and the needle polyline's new points.
+class WorldTap : public CycleObserver {
+  public:
+    WorldTap(const SimulatedRig& rig, std::shared_ptr<SimulatedWorldFeed> feed)
+        : rig_(rig), feed_(std::move(feed)) {}
+
+    void afterCycle(const TelemetrySample& sample) noexcept override {
+        const NeedleTruth& truth = rig_.truth();
+        TruthSnapshot snapshot;
+        snapshot.tip_x_mm = truth.tip.position.x();
+        snapshot.tip_y_mm = truth.tip.position.y();
+        snapshot.tip_angle_rad = truth.tip.angle_rad;
+        snapshot.depth_mm = truth.depth_mm;
+        snapshot.inserted = truth.inserted;
+        feed_->truth.publish(snapshot);
+        ControllerReport report;
+        report.depth_mm = sample.insertion_depth_mm;
+        report.dc_reference = sample.dc_reference;
+        report.direction = sample.direction;
+        report.inserting = true;
+        feed_->controller.publish(report);
+        // The polyline grows by a point every 0.25 mm; send what is new (or where it was
+        // pulled back to).
+        const auto& polyline = rig_.needlePolyline();
+        if (polyline.size() < needle_sent_) {
+            needle_sent_ = polyline.empty() ? 0 : polyline.size() - 1;
+        }
+        while (needle_sent_ < polyline.size()) {
+            const Eigen::Vector2d& p = polyline[needle_sent_];
+            if (!feed_->needle.tryPush({static_cast<std::int32_t>(needle_sent_), p.x(), p.y()})) {
+                break;  // the camera is behind: send the rest next cycle
+            }
+            ++needle_sent_;
+        }
+        feed_->cycles.fetch_add(1, std::memory_order_release);
+    }
+
+  private:
+    const SimulatedRig& rig_;
+    std::shared_ptr<SimulatedWorldFeed> feed_;
+    std::size_t needle_sent_ = 0;  // control thread only
+};
+
+// The scenario as the simulated rig runs it: a simulation block always present (the needle
+// behaving as identified when the file has none).
+Scenario withTruth(Scenario scenario) {
+    if (!scenario.simulation) {
+        SimulationTruth truth;
+        truth.kappa_max_true_per_mm = scenario.needle.kappa_max_per_mm;
+        scenario.simulation = truth;
+    }
+    return scenario;
+}
+
+}  // namespace
+
+SimulatedRigOptions simulatedRigOptions(const RigConfig& config, SimulatedRigOptions base) {
+    const ToolTransform& tool = config.needle_holder;
+    if (tool.translation_mm[0] != 0.0 || tool.translation_mm[1] != 0.0 ||
+        tool.rotation_deg[0] != 0.0 || tool.rotation_deg[1] != 0.0 || tool.rotation_deg[2] != 0.0) {
+        throw std::runtime_error(
+            "the simulated rig models a needle holder along the flange's z axis only; set "
+            "needle_holder.translation_mm to [0, 0, z] and rotation_deg to [0, 0, 0]");
+    }
+    if (!(tool.translation_mm[2] > 0.0)) {
+        throw std::runtime_error(
+            "needle_holder.translation_mm[2] must be above 0 mm for the simulated rig");
+    }
+    base.tool_length_m = tool.translation_mm[2] * 1e-3;
+    // The tissue measures the spinning fraction over one duty cycle of the controller.
+    base.tissue.dc_window_mm = config.duty_cycle.delta_s_mm;
+    return base;
+}
+
+SteeringConfig steeringConfigFor(const SimulatedRig& rig, const Scenario& scenario,
+                                 const RigConfig& config) {
+    SteeringConfig c = rig.steeringConfig();
+    c.duty_cycle.omega_ref_rad_s = degToRad(config.duty_cycle.omega_ref_deg_s);
+    c.duty_cycle.delta_s_mm = config.duty_cycle.delta_s_mm;
+    c.insertion.tilt = gains(config.insertion_pid.tilt);
+    c.insertion.lateral = gains(config.insertion_pid.lateral);
+    c.insertion.depth = gains(config.insertion_pid.depth);
+    c.max_depth_mm = std::min(scenario.needle.max_depth_mm, config.limits.max_depth_mm);
+    for (int j = 0; j < 5; ++j) {
+        c.following_error_limit(j) = degToRad(config.limits.following_error_deg);
+    }
+    // (3) at DC = 1: the fastest insertion the duty cycling will command.
+    const double t_rot = 2.0 * kPi * c.duty_cycle.turns_per_cycle / c.duty_cycle.omega_ref_rad_s;
+    const double nu_max = c.duty_cycle.delta_s_mm / t_rot;
+    if (nu_max > config.limits.max_insertion_speed_mm_s) {
+        std::ostringstream m;
+        m << "delta_s / T_rot = " << nu_max << " mm/s is above limits.max_insertion_speed_mm_s ("
+          << config.limits.max_insertion_speed_mm_s
+          << "); lower duty_cycle.delta_s_mm or omega_ref_deg_s";
+        throw std::runtime_error(m.str());
+    }
+    return c;
+}
+
+RigHardwareFactory simulatedRigFactory(Scenario scenario, RigConfig config,
+                                       std::shared_ptr<SimulatedWorldFeed> feed,
+                                       SimulatedRigOptions base) {
+    return [scenario = withTruth(std::move(scenario)), config = std::move(config),
+            feed = std::move(feed), base]() {
+        auto rig = std::make_unique<SimulatedRig>(scenario, simulatedRigOptions(config, base));
+        SimulatedRig& simulated = *rig;
+        RigHardware hardware(std::move(rig), simulated.arm(),
+                             steeringConfigFor(simulated, scenario, config), simulated.name());
+        if (feed) {
+            hardware.observer = std::make_unique<WorldTap>(simulated, feed);
+        }
+        return hardware;
+    };
+}
+
+LocalRigOptions localRigOptions(const RigConfig& config, RigClock clock) {
+    LocalRigOptions options;
+    options.clock = clock;
+    options.loop.rate_hz = config.control_loop.rate_hz;
+    options.loop.late_wakeup_limit_s = config.control_loop.max_wake_latency_ms * 1e-3;
+    options.loop.thread_name = "ns-control";
+    options.speed = config.robot.simulation_speed;
+    options.limits.max_depth_mm = config.limits.max_depth_mm;
+    return options;
+}
+
+}  // namespace needlesteer
