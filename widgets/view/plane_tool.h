@@ -1,11 +1,13 @@
 #pragma once
 
+#include <array>
+
 #include <QMetaType>
 #include <QString>
 
 namespace needlesteer::widgets {
 
-// The click tools of the plane view: the seed's initialisation step (workspace, obstacles,
+// The click tools of the plane view: the paper's initialisation step (workspace, obstacles,
 // entry point and angle, target) and, during the insertion, the tip correction that feeds
 // the adaptive replanning (section IV-B).
 enum class PlaneTool {
@@ -18,6 +20,14 @@ enum class PlaneTool {
     Entry,             // press at the entry point, drag its angle
     Target,            // click the target, drag its radius
     TipCorrection,     // press on the tip, drag its orientation
+};
+
+inline constexpr std::array<PlaneTool, 9> kPlaneTools{
+    PlaneTool::Select,         PlaneTool::Pan,
+    PlaneTool::WorkspaceRect,  PlaneTool::WorkspacePolygon,
+    PlaneTool::CircleObstacle, PlaneTool::PolygonObstacle,
+    PlaneTool::Entry,          PlaneTool::Target,
+    PlaneTool::TipCorrection,
 };
 
 QString toolName(PlaneTool tool);

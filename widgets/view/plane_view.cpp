@@ -3,11 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <QKeyEvent>
 #include <QPainter>
-#include <QWheelEvent>
-
-#include "widgets/view/tool_cursors.h"
 
 namespace needlesteer::widgets {
 
@@ -19,10 +15,17 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     setFocusPolicy(Qt::StrongFocus);
     setAttribute(Qt::WA_OpaquePaintEvent);
     setMinimumSize(320, 240);
+    context_.document = document_;
+    context_.transform = &transform_;
+    context_.overlays = &overlays_;
+    for (const PlaneTool kind : kPlaneTools) {
+        tools_[static_cast<std::size_t>(kind)] = makeTool(kind);
+    }
+    middle_pan_ = makeTool(PlaneTool::Pan);
+    tool_ = tools_[static_cast<std::size_t>(PlaneTool::Select)].get();
     frame_timer_.setInterval(kRepaintIntervalMs);
     connect(&frame_timer_, &QTimer::timeout, this, &PlaneView::onFrameTimer);
     connect(document_, &ScenarioDocument::changed, this, [this](ScenarioPart part) {
-        preview_.reset();
         ++scenario_revision_;
         if (part == ScenarioPart::Whole) {
             cancelGesture();
@@ -31,9 +34,12 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
             if (isVisible()) {
                 fitToScene();
             }
+        } else {
+            tool_->documentChanged();
         }
         const int n = static_cast<int>(document_->scenario().obstacles.size());
-        if (selection_.kind == PlaneSelection::Kind::Obstacle && selection_.index >= n) {
+        if (context_.selection.kind == PlaneSelection::Kind::Obstacle &&
+            context_.selection.index >= n) {
             clearSelection();
         }
         update();
@@ -41,35 +47,42 @@ PlaneView::PlaneView(ScenarioDocument* document, QWidget* parent)
     setTool(PlaneTool::Select);
 }
 
+std::unique_ptr<ClickTool> PlaneView::makeTool(PlaneTool kind) {
+    std::unique_ptr<ClickTool> tool = makeClickTool(kind, context_);
+    connect(tool.get(), &ClickTool::refused, this, &PlaneView::editRefused);
+    connect(tool.get(), &ClickTool::tipCorrected, this, &PlaneView::tipCorrected);
+    return tool;
+}
+
 void PlaneView::setTool(PlaneTool tool) {
-    const bool changed = tool != tool_;
+    const bool changed = tool != tool_->kind();
     cancelGesture();
-    tool_ = tool;
-    if (tool_ != PlaneTool::Select) {
+    tool_ = tools_[static_cast<std::size_t>(tool)].get();
+    if (tool != PlaneTool::Select) {
         clearSelection();
     }
-    setCursor(toolCursor(tool_));
-    emit hintChanged(toolHint(tool_));
+    showToolCursor();
+    emit hintChanged(tool_->hint());
     if (changed) {
-        emit toolChanged(tool_);
+        emit toolChanged(tool);
     }
     update();
 }
 
 void PlaneView::cancelGesture() {
-    drag_ = DragState{};
-    preview_.reset();
+    middle_pan_->cancel();
+    tool_->cancel();
     ++scenario_revision_;
-    gesture_ = GesturePreview{};
+    showToolCursor();
     update();
 }
 
 bool PlaneView::gestureInProgress() const {
-    return drag_.kind != Drag::None || !gesture_.polygon.empty();
+    return middle_pan_->dragging() || tool_->inProgress();
 }
 
 void PlaneView::clearSelection() {
-    selection_ = PlaneSelection{};
+    context_.selection = PlaneSelection{};
     update();
 }
 
@@ -147,7 +160,8 @@ void PlaneView::onFrameTimer() {
 }
 
 const Scenario& PlaneView::shownScenario() const {
-    return preview_ ? *preview_ : document_->scenario();
+    const Scenario* preview = tool_->preview();
+    return preview != nullptr ? *preview : document_->scenario();
 }
 
 QRectF PlaneView::sceneBounds() const {
@@ -197,8 +211,8 @@ const QImage& PlaneView::sceneLayer(const PlaneScene& scene, const QSize& size, 
                        plans_revision_,
                        show_tree_,
                        dpr,
-                       selection_.kind,
-                       selection_.index};
+                       context_.selection.kind,
+                       context_.selection.index};
     if (!(key == layer_key_)) {
         scene_layer_ = QImage(size * dpr, QImage::Format_ARGB32_Premultiplied);
         scene_layer_.setDevicePixelRatio(dpr);
@@ -219,9 +233,9 @@ void PlaneView::render(QPainter& painter, const QSize& size) const {
     scene.camera_frame = camera_frame_.isNull() ? nullptr : &camera_frame_;
     scene.camera_px_per_mm = camera_px_per_mm_;
     scene.show_tree = show_tree_;
-    scene.selection = selection_;
-    scene.gesture = gesture_;
-    scene.hint = toolHint(tool_);
+    scene.selection = context_.selection;
+    scene.gesture = tool_->gesture();
+    scene.hint = tool_->hint();
     scene.cursor_mm = cursor_mm_;
     paintPlaneBackground(painter, transform_, size, scene);
     const qreal dpr = painter.device() != nullptr ? painter.device()->devicePixelRatioF() : 1.0;
@@ -260,65 +274,6 @@ void PlaneView::showEvent(QShowEvent*) {
     if (!fitted_) {
         fitToScene();
     }
-}
-
-void PlaneView::leaveEvent(QEvent*) {
-    cursor_mm_.reset();
-    update();
-}
-
-void PlaneView::wheelEvent(QWheelEvent* event) {
-    const double steps = event->angleDelta().y() / 120.0;
-    transform_.zoomAround(event->position(), std::pow(1.15, steps));
-    update();
-    event->accept();
-}
-
-void PlaneView::keyPressEvent(QKeyEvent* event) {
-    const double step = (event->modifiers() & Qt::ShiftModifier) ? 5.0 : 0.5;
-    switch (event->key()) {
-        case Qt::Key_Delete:
-        case Qt::Key_Backspace:
-            if (!gesture_.polygon.empty()) {
-                gesture_.polygon.pop_back();  // take back the last corner
-                update();
-            } else {
-                deleteSelection();
-            }
-            return;
-        case Qt::Key_Return:
-        case Qt::Key_Enter:
-            closePolygon();
-            return;
-        case Qt::Key_Left:
-            nudgeSelection({-step, 0.0});
-            return;
-        case Qt::Key_Right:
-            nudgeSelection({step, 0.0});
-            return;
-        case Qt::Key_Up:
-            nudgeSelection({0.0, -step});
-            return;
-        case Qt::Key_Down:
-            nudgeSelection({0.0, step});
-            return;
-        case Qt::Key_Plus:
-        case Qt::Key_Equal:
-            zoomBy(1.25);
-            return;
-        case Qt::Key_Minus:
-            zoomBy(1.0 / 1.25);
-            return;
-        case Qt::Key_Home:
-            fitToScene();
-            return;
-        default:
-            QWidget::keyPressEvent(event);
-    }
-}
-
-void PlaneView::refuse(const QString& why) {
-    emit editRefused(why);
 }
 
 }  // namespace needlesteer::widgets

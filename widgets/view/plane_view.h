@@ -1,6 +1,7 @@
 #pragma once
 
 #include <array>
+#include <memory>
 #include <optional>
 
 #include <QElapsedTimer>
@@ -11,16 +12,19 @@
 #include "core/scenario/scenario.h"
 #include "widgets/common/core_metatypes.h"
 #include "widgets/common/scenario_document.h"
+#include "widgets/view/click_tool.h"
 #include "widgets/view/plane_overlays.h"
 #include "widgets/view/plane_painter.h"
 #include "widgets/view/plane_tool.h"
+#include "widgets/view/tool_context.h"
 #include "widgets/view/view_transform.h"
 
 namespace needlesteer::widgets {
 
 // The central view of the console: the rectified camera frame in plane millimetres with
-// the scenario and the live overlays drawn over it, and the click tools that edit the
-// scenario (through the document's undo stack) or correct the tip.
+// the scenario and the live overlays drawn over it. Its mouse and keyboard go to the active
+// click tool (click_tool.h), which edits the scenario through the document's undo stack or
+// corrects the tip; the view draws what the tool previews.
 //
 // Data setters only store and mark the view dirty; a 30 Hz timer repaints, so telemetry
 // or frames arriving at any rate never cost more than 30 paints a second. Operator input
@@ -35,13 +39,15 @@ class PlaneView : public QWidget {
 
     // Tools.
     void setTool(PlaneTool tool);
-    PlaneTool tool() const { return tool_; }
-    void setSnapping(bool on) { snapping_ = on; }
-    bool snapping() const { return snapping_; }
-    void setGridStepMm(double step_mm) { grid_step_mm_ = step_mm > 0.0 ? step_mm : 1.0; }
+    PlaneTool tool() const { return tool_->kind(); }
+    void setSnapping(bool on) { context_.snapping.on = on; }
+    bool snapping() const { return context_.snapping.on; }
+    void setGridStepMm(double step_mm) {
+        context_.snapping.grid_step_mm = step_mm > 0.0 ? step_mm : 1.0;
+    }
     // During an insertion the entry cannot move: the Select tool leaves it alone.
-    void setEntryLocked(bool locked) { entry_locked_ = locked; }
-    bool entryLocked() const { return entry_locked_; }
+    void setEntryLocked(bool locked) { context_.entry_locked = locked; }
+    bool entryLocked() const { return context_.entry_locked; }
     // Abandons a drawing or drag in progress (the console's Stop also calls it).
     void cancelGesture();
     bool gestureInProgress() const;
@@ -68,7 +74,7 @@ class PlaneView : public QWidget {
     void zoomBy(double factor);
     const ViewTransform& viewTransform() const { return transform_; }
     QPoint widgetPoint(const Eigen::Vector2d& mm) const;
-    PlaneSelection selection() const { return selection_; }
+    PlaneSelection selection() const { return context_.selection; }
     void clearSelection();
 
     // Draws the current frame into any painter (screenshots, the render benchmark).
@@ -104,76 +110,30 @@ class PlaneView : public QWidget {
     void leaveEvent(QEvent* event) override;
 
   private:
-    // What a press in the Select tool grabbed.
-    enum class Drag {
-        None,
-        Pan,
-        DrawRect,
-        DrawCircle,
-        PlaceEntry,
-        PlaceTarget,
-        PlaceTip,
-        MoveEntry,
-        TurnEntry,
-        MoveTarget,
-        ResizeTarget,
-        MoveObstacle,
-        ResizeCircle,
-        MoveObstacleVertex,
-        MoveWorkspaceVertex,
-    };
-    struct Hit {
-        Drag drag = Drag::None;
-        int index = -1;   // obstacle
-        int vertex = -1;  // polygon corner
-    };
-    struct DragState {
-        Drag kind = Drag::None;
-        QPointF press_px;
-        QPointF last_px;
-        Eigen::Vector2d press_mm{0.0, 0.0};
-        int index = -1;
-        int vertex = -1;
-        bool moved = false;  // beyond the click tolerance
-    };
-
-    static QString dragName(Drag kind);  // what a press started, for the session record
+    std::unique_ptr<ClickTool> makeTool(PlaneTool kind);  // connected to the view's signals
+    // The tool that takes the mouse now: the middle-button pan while it lasts.
+    ClickTool& mouseTool() const;
+    // After an event went to a tool: the new preview (`was_previewing`: the tool had one
+    // before), its cursor and a repaint.
+    void showToolEvent(bool was_previewing);
+    void showToolCursor();
     const Scenario& shownScenario() const;
-    Hit hitTest(const QPointF& px) const;
-    Eigen::Vector2d planePoint(const QPointF& px) const;  // snapped when snapping is on
-    double snapAngle(double rad) const;
-    void beginDrag(Drag kind, const QPointF& px, int index = -1, int vertex = -1);
-    void updateDrag(const QPointF& px);
-    void finishDrag(const QPointF& px);
-    void previewDrag(const QPointF& px);
-    void commitDrag(const QPointF& px);
-    void addPolygonCorner(const QPointF& px);
-    void closePolygon();
-    void nudgeSelection(const Eigen::Vector2d& delta_mm);
-    void deleteSelection();
-    void updateCursor(const QPointF& px);
-    void refuse(const QString& why);
     void requestRepaint();
     void onFrameTimer();
     QRectF sceneBounds() const;
 
     ScenarioDocument* document_;
-    PlaneTool tool_ = PlaneTool::Select;
-    bool entry_locked_ = false;
-    bool snapping_ = false;  // off by default: the operator clicks what the camera shows
-    double grid_step_mm_ = 1.0;
     ViewTransform transform_;
+    PlaneOverlays overlays_;
+    ToolContext context_;  // what the tools work on: the above, the selection, snapping
+    std::array<std::unique_ptr<ClickTool>, kPlaneTools.size()> tools_;  // one per PlaneTool
+    ClickTool* tool_ = nullptr;                                         // the active one
+    std::unique_ptr<ClickTool> middle_pan_;  // the middle button pans in every tool
     bool fitted_ = false;
 
     QImage camera_frame_;
     double camera_px_per_mm_ = 1.0;
-    PlaneOverlays overlays_;
     bool show_tree_ = false;
-
-    PlaneSelection selection_;
-    DragState drag_;
-    std::optional<Scenario> preview_;  // the scenario as the drag in progress would leave it
-    GesturePreview gesture_;
     std::optional<Eigen::Vector2d> cursor_mm_;
 
     // The scenario's widget-space paths, rebuilt when the shown scenario, zoom or size change.
