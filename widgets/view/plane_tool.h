@@ -22,6 +22,7 @@ enum class PlaneTool {
     TipCorrection,     // press on the tip, drag its orientation
 };
 
+// Every tool, in the order of the enum (the view keeps its tools by it).
 inline constexpr std::array<PlaneTool, 9> kPlaneTools{
     PlaneTool::Select,         PlaneTool::Pan,
     PlaneTool::WorkspaceRect,  PlaneTool::WorkspacePolygon,

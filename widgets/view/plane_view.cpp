@@ -1,7 +1,6 @@
 #include "widgets/view/plane_view.h"
 
 #include <algorithm>
-#include <cmath>
 
 #include <QPainter>
 
@@ -196,39 +195,10 @@ QPoint PlaneView::widgetPoint(const Eigen::Vector2d& mm) const {
     return transform_.toWidget(mm).toPoint();
 }
 
-const PlaneGeometry& PlaneView::geometry(const QSize& size) const {
-    const GeometryKey key{scenario_revision_, transform_.scale(), transform_.offset(), size};
-    if (!(key == geometry_key_)) {
-        geometry_ = buildPlaneGeometry(transform_, size, shownScenario());
-        geometry_key_ = key;
-    }
-    return geometry_;
-}
-
-const QImage& PlaneView::sceneLayer(const PlaneScene& scene, const QSize& size, qreal dpr,
-                                    const QFont& font) const {
-    const LayerKey key{{scenario_revision_, transform_.scale(), transform_.offset(), size},
-                       plans_revision_,
-                       show_tree_,
-                       dpr,
-                       context_.selection.kind,
-                       context_.selection.index};
-    if (!(key == layer_key_)) {
-        scene_layer_ = QImage(size * dpr, QImage::Format_ARGB32_Premultiplied);
-        scene_layer_.setDevicePixelRatio(dpr);
-        scene_layer_.fill(Qt::transparent);
-        QPainter layer(&scene_layer_);
-        layer.setFont(font);
-        paintPlaneSceneLayer(layer, transform_, size, scene);
-        layer_key_ = key;
-    }
-    return scene_layer_;
-}
-
 void PlaneView::render(QPainter& painter, const QSize& size) const {
     PlaneScene scene;
     scene.scenario = &shownScenario();
-    scene.geometry = &geometry(size);
+    scene.geometry = &layers_.geometry(transform_, size, *scene.scenario, scenario_revision_);
     scene.overlays = &overlays_;
     scene.camera_frame = camera_frame_.isNull() ? nullptr : &camera_frame_;
     scene.camera_px_per_mm = camera_px_per_mm_;
@@ -239,7 +209,9 @@ void PlaneView::render(QPainter& painter, const QSize& size) const {
     scene.cursor_mm = cursor_mm_;
     paintPlaneBackground(painter, transform_, size, scene);
     const qreal dpr = painter.device() != nullptr ? painter.device()->devicePixelRatioF() : 1.0;
-    painter.drawImage(QPointF(0.0, 0.0), sceneLayer(scene, size, dpr, painter.font()));
+    painter.drawImage(QPointF(0.0, 0.0),
+                      layers_.sceneLayer(transform_, size, scene, scenario_revision_,
+                                         plans_revision_, dpr, painter.font()));
     paintPlaneLiveLayer(painter, transform_, size, scene);
 }
 

@@ -13,6 +13,7 @@
 #include "widgets/common/core_metatypes.h"
 #include "widgets/common/scenario_document.h"
 #include "widgets/view/click_tool.h"
+#include "widgets/view/plane_layer_cache.h"
 #include "widgets/view/plane_overlays.h"
 #include "widgets/view/plane_painter.h"
 #include "widgets/view/plane_tool.h"
@@ -136,41 +137,10 @@ class PlaneView : public QWidget {
     bool show_tree_ = false;
     std::optional<Eigen::Vector2d> cursor_mm_;
 
-    // The scenario's widget-space paths, rebuilt when the shown scenario, zoom or size change.
-    struct GeometryKey {
-        std::uint64_t revision = ~0ULL;
-        double scale = 0.0;
-        QPointF offset;
-        QSize size;
-        bool operator==(const GeometryKey& o) const {
-            return revision == o.revision && scale == o.scale && offset == o.offset &&
-                   size == o.size;
-        }
-    };
-    const PlaneGeometry& geometry(const QSize& size) const;
+    // Counted for the layer cache (plane_layer_cache.h).
     std::uint64_t scenario_revision_ = 0;  // bumped on every document change and preview
     std::uint64_t plans_revision_ = 0;     // bumped when a plan, the tree or its display changes
-
-    // The scene layer (plane_painter.h), cached: rebuilt only when its key changes.
-    struct LayerKey {
-        GeometryKey geometry;
-        std::uint64_t plans = ~0ULL;
-        bool show_tree = false;
-        qreal device_pixel_ratio = 0.0;
-        PlaneSelection::Kind selection = PlaneSelection::Kind::None;
-        int selection_index = -1;
-        bool operator==(const LayerKey& o) const {
-            return geometry == o.geometry && plans == o.plans && show_tree == o.show_tree &&
-                   device_pixel_ratio == o.device_pixel_ratio && selection == o.selection &&
-                   selection_index == o.selection_index;
-        }
-    };
-    const QImage& sceneLayer(const PlaneScene& scene, const QSize& size, qreal dpr,
-                             const QFont& font) const;
-    mutable LayerKey layer_key_;
-    mutable QImage scene_layer_;
-    mutable GeometryKey geometry_key_;
-    mutable PlaneGeometry geometry_;
+    mutable PlaneLayerCache layers_;
 
     QTimer frame_timer_;
     bool dirty_ = false;
