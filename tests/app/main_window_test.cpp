@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <QApplication>
 #include <QMessageBox>
+#include <QSignalSpy>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTest>
@@ -172,6 +173,28 @@ TEST_F(MainWindowTest, UndoAndRedoRestoreEveryEditMadeWithTheTools) {
         key(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
         EXPECT_TRUE(scenario() == states[i]) << "redo to " << i;
     }
+}
+
+TEST_F(MainWindowTest, EscapeAbandonsADrawingInProgressInTheView) {
+    const Scenario before = scenario();
+    key(Qt::Key_R);  // workspace rectangle, dragged halfway
+    QTest::mousePress(view(), Qt::LeftButton, Qt::NoModifier, at(10, 20));
+    test::sendMouseMove(view(), at(40, 60), Qt::LeftButton);
+    ASSERT_TRUE(view()->gestureInProgress());
+    key(Qt::Key_Escape);  // STOP: the motion first, then the view's gesture
+    EXPECT_FALSE(view()->gestureInProgress());
+    QTest::mouseRelease(view(), Qt::LeftButton, Qt::NoModifier, at(40, 60));
+    key(Qt::Key_O);  // polygon obstacle, two corners placed
+    click(view(), at(65, 60));
+    click(view(), at(80, 60));
+    key(Qt::Key_Escape);
+    EXPECT_FALSE(view()->gestureInProgress());
+    QSignalSpy clicked(view(), &widgets::PlaneView::clicked);
+    click(view(), at(72, 75));
+    ASSERT_EQ(clicked.count(), 1);
+    EXPECT_EQ(clicked[0][1].toString(), "first corner");  // the polygon starts again
+    EXPECT_EQ(window->document()->undoStack()->count(), 0);
+    EXPECT_TRUE(scenario() == before);
 }
 
 TEST_F(MainWindowTest, DrawAScenarioThenPlanEnablesStart) {
