@@ -129,10 +129,13 @@ void SelectTool::move(const QPointF& px) {
 }
 
 void SelectTool::release(const QPointF& px) {
-    if (!dragging()) {
-        return;
+    if (dragging()) {
+        DragTool::release(px);  // ends in cancel()
     }
-    DragTool::release(px);
+}
+
+void SelectTool::cancel() {
+    DragTool::cancel();
     hover_ = QCursor(Qt::ArrowCursor);  // until the cursor moves again
 }
 

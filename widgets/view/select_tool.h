@@ -16,6 +16,7 @@ class SelectTool final : public DragTool {
     QString press(const QPointF& px) override;
     void move(const QPointF& px) override;
     void release(const QPointF& px) override;
+    void cancel() override;
     void key(int key, Qt::KeyboardModifiers modifiers) override;
     void documentChanged() override;
     QCursor cursor() const override;

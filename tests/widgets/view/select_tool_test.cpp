@@ -135,6 +135,9 @@ TEST_F(SelectToolTest, TheHoverCursorTellsWhatAPressWouldGrab) {
     EXPECT_EQ(hover(40, 16.5), Qt::CrossCursor);       // entry arrow
     EXPECT_EQ(hover(100, 0), Qt::PointingHandCursor);  // workspace corner
     EXPECT_EQ(hover(20, 100), Qt::ArrowCursor);        // nothing
+    hover(50, 70);
+    tool->cancel();  // the view left the tool: back to the arrow until the next move
+    EXPECT_EQ(tool->cursor().shape(), Qt::ArrowCursor);
 }
 
 TEST_F(SelectToolTest, AnUndoThatTakesTheGrabbedObstacleAwayEndsTheDrag) {
