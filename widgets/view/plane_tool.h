@@ -1,5 +1,7 @@
 #pragma once
 
+#include <array>
+
 #include <QMetaType>
 #include <QString>
 
@@ -18,6 +20,15 @@ enum class PlaneTool {
     Entry,             // press at the entry point, drag its angle
     Target,            // click the target, drag its radius
     TipCorrection,     // press on the tip, drag its orientation
+};
+
+// Every tool, in the order of the enum (the view keeps its tools by it).
+inline constexpr std::array<PlaneTool, 9> kPlaneTools{
+    PlaneTool::Select,         PlaneTool::Pan,
+    PlaneTool::WorkspaceRect,  PlaneTool::WorkspacePolygon,
+    PlaneTool::CircleObstacle, PlaneTool::PolygonObstacle,
+    PlaneTool::Entry,          PlaneTool::Target,
+    PlaneTool::TipCorrection,
 };
 
 QString toolName(PlaneTool tool);
