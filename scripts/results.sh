@@ -16,6 +16,16 @@ figures=docs/results
 mkdir -p "$figures"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# The previous tables, to say what changed: "scenario|label|median|reached" per row.
+previous=$tmp/previous.txt
+: >"$previous"
+if [ -f "$out" ]; then
+    awk -F' [|] ' '/^## / {split($0, h, " "); scenario = h[2]}
+        /^[|] [a-z]/ && !/^[|] feedback/ {sub(/^[|] /, "", $1); sub(/seed.s/, "the paper\047s", $1); print scenario "|" $1 "|" $2 "|" $4}' \
+        "$out" >"$previous"
+fi
+changes=$tmp/changes.md
+: >"$changes"
 
 field() {  # field NAME FILE: a number from the summary line (last line) of a --json run
     tail -n 1 "$2" | sed -n "s/.*\"$1\":\([-0-9.e+]*\).*/\1/p"
@@ -47,13 +57,17 @@ mean_field() {  # mean of NAME over the per-run lines
     echo "\`click_angle_noise_deg\` of noise. Final error is measured on the simulated truth when the"
     echo "system believes the insertion complete (depth = length of the plan in force)."
     echo
-    echo "Feedback modes: \`none\` plans once and follows the plan (the seed's first experiment);"
+    echo "Feedback modes: \`none\` plans once and follows the plan (the paper's first experiment);"
     echo "\`operator\` corrects the tip when it is seen more than 1.5 mm off the plan, at most every"
-    echo "10 mm and 5 times (the seed's second experiment); \`tracking\` tracks the tip automatically in"
+    echo "10 mm and 5 times (the paper's second experiment); \`tracking\` tracks the tip automatically in"
     echo "every camera frame in which the needle has advanced (see \`needlesteer simulate --help\`)."
+    echo "Whatever the mode, the insertion is run by the console's own procedure"
+    echo "(core/procedure/, the InsertionSupervisor, with the console's policy constants of"
+    echo "core/procedure/procedure_policy.h): what the operator runs is what is measured here."
     echo
-    echo "The seed (section VI-B) reports 13.7 mm open loop and 2.8 mm with operator corrections on"
-    echo "its phantom; the targets of issue 10 are a median under 0.5 mm (p95 under 1 mm) with tracking."
+    echo "The paper (section VI-B) reports 13.7 mm open loop and 2.8 mm with operator corrections on"
+    echo "its phantom; the project's targets are a median under 0.5 mm (p95 under 1 mm) with tracking."
+    echo "These four scenarios are the examples the code was developed on, not held-out ones."
     echo
     for scenario in paper-single-arc obstacle-detour narrow-gap moving-target; do
         runs=$RUNS_OTHER
@@ -65,7 +79,7 @@ mean_field() {  # mean of NAME over the per-run lines
         echo
         echo "| feedback | median final error (mm) | p95 (mm) | reached | collisions | mean updates | mean replans | mean simulated insertion (s) | mean wall time (s) | x real time |"
         echo "|---|---|---|---|---|---|---|---|---|---|"
-        # On the seed's scenario, also with the seed's plans: a single last arc (--approach arc).
+        # On the paper's scenario, also with the paper's plans: a single last arc (--approach arc).
         variants="none operator tracking"
         [ "$scenario" = paper-single-arc ] && variants="$variants none:arc operator:arc tracking:arc"
         for variant in $variants; do
@@ -74,16 +88,24 @@ mean_field() {  # mean of NAME over the per-run lines
             label=$mode
             case $variant in *:arc)
                 approach=arc
-                label="$mode, seed's single arc" ;;
+                label="$mode, the paper's single arc" ;;
             esac
             log=$tmp/$scenario-$variant.jsonl
             plot=$figures/$scenario-$mode.png
             [ "$approach" = arc ] && plot=$tmp/$scenario-$variant.png
             "$exe" simulate "$file" --feedback "$mode" --approach "$approach" --runs "$runs" \
                 --json --plot "$plot" >"$log"
-            printf '| %s | %.2f | %.2f | %s%% | %s%% | %s | %s | %s | %s | %s |\n' "$label" \
-                "$(field median_final_error_mm "$log")" "$(field p95_final_error_mm "$log")" \
-                "$(percent "$(field reach_rate "$log")")" \
+            median=$(printf '%.2f' "$(field median_final_error_mm "$log")")
+            reached="$(percent "$(field reach_rate "$log")")%"
+            [ "$variant" = operator:arc ] && arc_operator_median=$median
+            before=$(grep -F "$scenario|$label|" "$previous" | head -n 1 || true)
+            if [ -n "$before" ]; then
+                printf '| %s | %s | %s | %s | %s | %s |\n' "$scenario" "$label" \
+                    "$(echo "$before" | cut -d'|' -f3)" "$median" \
+                    "$(echo "$before" | cut -d'|' -f4)" "$reached" >>"$changes"
+            fi
+            printf '| %s | %s | %.2f | %s | %s%% | %s | %s | %s | %s | %s |\n' "$label" \
+                "$median" "$(field p95_final_error_mm "$log")" "$reached" \
                 "$(percent "$(field collision_rate "$log")")" \
                 "$(mean_field updates "$log")" "$(mean_field replans "$log")" \
                 "$(mean_field sim_time_s "$log")" "$(mean_field wall_time_s "$log")" \
@@ -100,34 +122,45 @@ mean_field() {  # mean of NAME over the per-run lines
     echo "- \`none\` misses by the scenario's uncertainty: the plan is followed faithfully (the"
     echo "  insertion control errors stay far below it), but the tissue is not the identified one."
     echo "- \`operator\` corrects late: the 1.5 mm trigger fires only once the needle is well off, and"
-    echo "  a dragged orientation is degrees off. The console and the simulator fuse the dragged"
-    echo "  heading with the chord from the last known point (core/needle/click_heading_fusion.h) and,"
-    echo "  when the target is out of reach from the corrected tip, steer to the closest approach"
-    echo "  instead of keeping a stale plan."
+    echo "  a dragged orientation is degrees off. The procedure fuses the dragged heading with the"
+    echo "  chord from the last known point (core/needle/click_heading_fusion.h) and, when the target"
+    echo "  is out of reach from the corrected tip, steers to the closest approach instead of keeping"
+    echo "  a stale plan."
     echo "- Plans turn early and approach straight (core/planning/straight_approach.h; docs/planner.md):"
     echo "  the last arc into the target becomes a turn at kappa_max then a straight segment. With"
-    echo "  the seed's single arc (the rows \"seed's single arc\", \`--approach arc\`) the needle spends"
-    echo "  its steering evenly, so a needle that curves 12% less than identified, entered 2 degrees"
-    echo "  off, is seen 1.5 mm behind at about 46 mm with the target already out of its reach: even"
-    echo "  perfect clicks then end about 3 mm off. Turned early, the turn is over while a correction"
-    echo "  still has the whole straight stretch to act with +-kappa_max, and that stretch does not"
-    echo "  depend on kappa_max at all."
+    echo "  the paper's single arc (the rows \"the paper's single arc\", \`--approach arc\`) the needle"
+    echo "  spends its steering evenly, so a needle that curves less than identified and entered off"
+    echo "  is seen behind with the target already out of its reach: operator corrections then end"
+    echo "  ${arc_operator_median:-?} mm off (median, above). Turned early, the turn is over while a"
+    echo "  correction still has the whole straight stretch to act with +-kappa_max, and that stretch"
+    echo "  does not depend on kappa_max at all."
     echo "- \`tracking\` sees the tip in every frame, replans when it leaves the plan"
     echo "  (core/planning/replan_trigger.h) and fits the achieved-to-identified curvature ratio"
     echo "  online (core/needle/curvature_ratio_estimator.h), so its plans use the tissue's real"
     echo "  kappa_max after the first few centimetres."
-    echo "- The console does both too: it fuses each correction's heading the same way and, with"
-    echo "  automatic tracking, fits the curvature ratio and plans with it."
     echo "- Collisions are those of the simulated true tip with the obstacles as they are at that"
     echo "  moment; the planner's safety margin is not counted as a collision."
-    echo "- Beyond the seeds shown (checked on seeds 1-40 of each with obstacles, tracking): no"
-    echo "  collision on narrow-gap, obstacle-detour reaches 95% (the other two end 1.4 and 2.0 mm off, next"
-    echo "  to the vessel). Before replans kept clearance to spare and searched along the plan in"
-    echo "  force (docs/planner.md, Adaptive replanning) seed 1 of narrow-gap clipped the left bone"
-    echo "  by 0.54 mm and obstacle-detour reached 78%."
     echo "- Simulated insertion times follow (3): nu = delta_s DC / T_rot, so paths near kappa_max"
     echo "  (small DC) insert slowly; a DC below 0.05 runs as pure insertion."
     echo
+    if [ -s "$changes" ]; then
+        echo "## Changes from the previous docs/results.md"
+        echo
+        echo "The median final error and the reach rate of each row, in the previous version of this"
+        echo "file and now (same scenarios, seeds and run counts unless the headings say otherwise)."
+        echo "Since the results before the one insertion procedure, the simulator runs the console's"
+        echo "policy instead of its own copy: the stale-plan guard is always on (a plan in force that"
+        echo "would reach an obstacle or the border within its look-ahead and no path from the tip"
+        echo "stops the needle after one more replan), the camera and planner watchdogs and the tip"
+        echo "checks are the console's, each camera frame reaches the procedure at its next 33 ms"
+        echo "step (not at once), and a replan's answer is used at the step after it was asked for."
+        echo "Differences of a few hundredths of a millimetre come from that timing."
+        echo
+        echo "| scenario | feedback | previous median (mm) | now (mm) | previous reached | now reached |"
+        echo "|---|---|---|---|---|---|"
+        cat "$changes"
+        echo
+    fi
     echo "## Command"
     echo
     echo '```sh'

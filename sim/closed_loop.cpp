@@ -225,8 +225,8 @@ SimulationResult ClosedLoop::run() {
     score();
     if (session_) {
         if (!ended_by_procedure) {
-            session_->event(runEvent(end_t, EventKind::Stop, result_.end_reason,
-                                     result_.final_error_mm));
+            session_->event(
+                runEvent(end_t, EventKind::Stop, result_.end_reason, result_.final_error_mm));
         }
         session_->finish(result_.end_reason, result_.final_error_mm);
     }

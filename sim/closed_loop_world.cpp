@@ -40,8 +40,8 @@ void ClosedLoop::applyEventsUpTo(double depth) {
     if (vision_) {
         vision_->setObstacles(scenario_.obstacles);
     }
-    pending_edit_ = ScenarioEdit{scenario_, obstacles ? ScenarioPart::Obstacles
-                                                      : ScenarioPart::Target};
+    pending_edit_ =
+        ScenarioEdit{scenario_, obstacles ? ScenarioPart::Obstacles : ScenarioPart::Target};
 }
 
 // See SimulationOptions::min_frame_depth_step_mm. Operator feedback looks at every frame.

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <limits>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,7 @@ int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostre
     Arguments a = trackArguments();
     vision::CameraCalibration calibration;
     Configuration entry;
+    std::string calibration_file;
     double kappa = 0.0;
     double speed = std::numeric_limits<double>::quiet_NaN();
     std::unique_ptr<camera::RecordedCamera> source;
@@ -78,6 +80,7 @@ int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostre
             throw UsageError("option --calibration is required: the camera's calibration file");
         }
         calibration = vision::loadCalibration(*calibration_path);
+        calibration_file = *calibration_path;
         const std::vector<double> q = a.numberList("entry");
         if (q.size() != 3) {
             throw UsageError("option --entry is required as X,Y,DEG (3 numbers), got " +
@@ -114,6 +117,24 @@ int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostre
     }
 
     const vision::PlaneRectification rectification = calibration.rectification();
+    // An entry the camera cannot see would make every frame "no needle where it was
+    // expected": say what is wrong instead.
+    const Eigen::Vector2d view_mm = rectification.rectifiedSizeMm();
+    const Eigen::Vector2d entry_px = rectification.planeToImage(entry.position);
+    const cv::Size image = rectification.imageSize();
+    const bool in_view = entry.position.x() >= 0.0 && entry.position.y() >= 0.0 &&
+                         entry.position.x() <= view_mm.x() && entry.position.y() <= view_mm.y() &&
+                         entry_px.x() >= 0.0 && entry_px.y() >= 0.0 &&
+                         entry_px.x() <= image.width && entry_px.y() <= image.height;
+    if (!in_view) {
+        std::ostringstream m;
+        m << std::fixed << std::setprecision(1) << "option --entry: the entry ("
+          << entry.position.x() << ", " << entry.position.y()
+          << ") mm lies outside the calibrated view, which covers x in [0, " << view_mm.x()
+          << "] mm and y in [0, " << view_mm.y() << "] mm of the plane (" << calibration_file
+          << "); expected an entry inside it";
+        return usage_error(m.str());
+    }
     const vision::Rectifier rectifier(rectification);
     vision::TipTracker tracker({}, rectification.pxPerMm(), entry);
     cv::Mat rectified;

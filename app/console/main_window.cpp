@@ -1,13 +1,12 @@
 #include "app/console/main_window.h"
 
 #include <QCloseEvent>
-#include <QDockWidget>
 #include <QLabel>
 #include <QMessageBox>
 #include <QStatusBar>
-#include <QTabWidget>
 #include <QVBoxLayout>
 
+#include "app/console/console_docks.h"
 #include "app/console/operator_journal.h"
 #include "core/common/version.h"
 #include "core/session/event_payloads.h"
@@ -26,9 +25,19 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
         new ProcedureController(&document_, std::move(parts_.planner), parts_.rig_factory, this);
     probe_ = new EventLoopProbe(this);
     buildView();
-    buildDocks();
+    const ConsoleDocks docks = buildConsoleDocks(*this, *parts_.config);
+    panel_ = docks.panel;
+    error_plots_ = docks.error_plots;
+    dc_plot_ = docks.dc_plot;
+    log_ = docks.log;
+    logStartup();
+    files_ = new ConsoleFiles(this, document_, *log_, *procedure_);
     buildActions();
     buildCamera();
+    slicer_ = new SlicerPublisher(parts_.config->slicer.listen, document_, *panel_, *log_, this);
+    display_ = new InsertionDisplay({procedure_, &document_, parts_.config.get(), view_, panel_,
+                                     dc_plot_, error_plots_, camera_, slicer_, probe_},
+                                    this);
     buildMenus();
     buildToolBars();
     connectProcedure();
@@ -41,12 +50,21 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     statusBar()->addPermanentWidget(cursor_label_);
     statusBar()->addPermanentWidget(rig_label_);
 
-    frame_timer_.setInterval(widgets::PlaneView::kRepaintIntervalMs);
-    connect(&frame_timer_, &QTimer::timeout, this, &MainWindow::onFrame);
-    frame_timer_.start();
-
     connect(&document_, &widgets::ScenarioDocument::changed, this, [this] { updateTitle(); });
     connect(document_.undoStack(), &QUndoStack::cleanChanged, this, [this] { updateTitle(); });
+    connect(files_, &ConsoleFiles::documentFileChanged, this, &MainWindow::updateTitle);
+    connect(files_, &ConsoleFiles::statusMessage, statusBar(), &QStatusBar::showMessage);
+    connect(files_, &ConsoleFiles::notice, this, &MainWindow::onNotice);
+    procedure_->setCameraStallPolicy(parts_.config->camera.stall_policy);
+    connectControllerLink();
+    loadDefaultScenario();  // opens the camera on the example's phantom
+    restoreLayout();
+    updateRunControls();
+    onPhaseChanged(procedure_->phase(),
+                   tr("Mark the workspace, obstacles, entry and target, then press Plan."));
+}
+
+void MainWindow::logStartup() {
     log_->log(LogLevel::Info, tr("needlesteer %1 on %2.").arg(kVersion, parts_.rig_summary));
     if (parts_.config_path.isEmpty()) {
         log_->log(LogLevel::Info, tr("Rig configuration: the built-in default (Settings > Rig "
@@ -57,14 +75,6 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     for (const QString& warning : parts_.warnings) {
         log_->log(LogLevel::Warning, warning);
     }
-    procedure_->setCameraStallPolicy(parts_.config->camera.stall_policy);
-    connectControllerLink();
-    buildSlicer();
-    loadDefaultScenario();  // opens the camera on the example's phantom
-    restoreLayout();
-    updateRunControls();
-    onPhaseChanged(procedure_->phase(),
-                   tr("Mark the workspace, obstacles, entry and target, then press Plan."));
 }
 
 MainWindow::~MainWindow() = default;
@@ -91,38 +101,6 @@ void MainWindow::buildView() {
         cursor_label_->setText(tr("x %1  y %2 mm").arg(x, 0, 'f', 1).arg(y, 0, 'f', 1));
     });
     connect(view_, &widgets::PlaneView::tipCorrected, procedure_, &ProcedureController::correctTip);
-}
-
-void MainWindow::buildDocks() {
-    panel_ = new ProcedurePanel(this);
-    auto* procedure_dock = new QDockWidget(tr("Procedure"), this);
-    procedure_dock->setObjectName(QStringLiteral("procedureDock"));
-    procedure_dock->setWidget(panel_);
-    procedure_dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
-    addDockWidget(Qt::RightDockWidgetArea, procedure_dock);
-
-    error_plots_ = new widgets::InsertionErrorPlots(this);
-    auto* errors_dock = new QDockWidget(tr("Insertion control errors"), this);
-    errors_dock->setObjectName(QStringLiteral("errorsDock"));
-    errors_dock->setWidget(error_plots_);
-    addDockWidget(Qt::RightDockWidgetArea, errors_dock);
-
-    dc_plot_ = new widgets::DutyCyclePlot(this);
-    dc_plot_->setOmegaRef(parts_.config->duty_cycle.omega_ref_deg_s);
-    auto* dc_dock = new QDockWidget(tr("Duty cycle and spin"), this);
-    dc_dock->setObjectName(QStringLiteral("dutyCycleDock"));
-    dc_dock->setWidget(dc_plot_);
-    addDockWidget(Qt::BottomDockWidgetArea, dc_dock);
-
-    log_ = new LogPanel(this);
-    auto* log_dock = new QDockWidget(tr("Log"), this);
-    log_dock->setObjectName(QStringLiteral("logDock"));
-    log_dock->setWidget(log_);
-    addDockWidget(Qt::BottomDockWidgetArea, log_dock);
-    splitDockWidget(dc_dock, log_dock, Qt::Horizontal);
-    resizeDocks({procedure_dock, errors_dock}, {300, 420}, Qt::Vertical);
-    resizeDocks({dc_dock}, {210}, Qt::Vertical);
-    resizeDocks({dc_dock, log_dock}, {700, 500}, Qt::Horizontal);
 }
 
 // The link to a remote controller: its state and latency in the panel, and each
@@ -176,8 +154,10 @@ void MainWindow::connectSessionRecord() {
 
 void MainWindow::connectProcedure() {
     connect(procedure_, &ProcedureController::phaseChanged, this, &MainWindow::onPhaseChanged);
-    connect(procedure_, &ProcedureController::planChanged, this, &MainWindow::onPlanChanged);
-    connect(procedure_, &ProcedureController::telemetryBatch, this, &MainWindow::onTelemetry);
+    connect(procedure_, &ProcedureController::planChanged, display_,
+            &InsertionDisplay::onPlanChanged);
+    connect(procedure_, &ProcedureController::telemetryBatch, display_,
+            &InsertionDisplay::onTelemetry);
     connect(procedure_, &ProcedureController::notice, this, &MainWindow::onNotice);
     connect(procedure_, &ProcedureController::noticeCleared, this, [this](const QString& key) {
         if (banner_->currentKey() == key) {
@@ -197,9 +177,7 @@ void MainWindow::onPhaseChanged(RunPhase phase, const QString& detail) {
     updateCameraForPhase(phase);
     if (phase == RunPhase::Inserting && last_phase_ == RunPhase::Planned) {
         // A new insertion: fresh plots, and the tool the operator needs now.
-        dc_plot_->clear();
-        error_plots_->clear();
-        dc_plot_->setOmegaRef(parts_.config->duty_cycle.omega_ref_deg_s);
+        display_->clearPlots();
         view_->setTool(widgets::PlaneTool::TipCorrection);
     }
     if (!procedure_->insertionUnderway() && view_->tool() == widgets::PlaneTool::TipCorrection) {
@@ -212,85 +190,6 @@ void MainWindow::onPhaseChanged(RunPhase phase, const QString& detail) {
     panel_->setPhase(phase, detail);
     updateRunControls();
     statusBar()->showMessage(detail, 10000);
-}
-
-void MainWindow::onPlanChanged() {
-    const auto& plan = procedure_->currentPlan();
-    if (plan) {
-        view_->setCurrentPlan(samplePath(plan->path), plan->reaches_target);
-        std::vector<widgets::TreeEdge> tree;
-        tree.reserve(plan->tree.size());
-        for (const TreeSegment& s : plan->tree) {
-            tree.push_back({s.from, s.to});
-        }
-        if (!tree.empty() || plan->kind == PlanRequest::Kind::Initial) {
-            view_->setTree(tree);
-        }
-        panel_->setPlanSummary(
-            tr("%1 arc(s), %2 mm").arg(plan->path.size()).arg(plan->path_length_mm, 0, 'f', 1));
-    } else {
-        view_->setCurrentPlan({}, true);
-        view_->setTree({});
-        panel_->setPlanSummary(tr("none"));
-    }
-    std::vector<widgets::Polyline> earlier;
-    for (const PlanOutcome& p : procedure_->earlierPlans()) {
-        earlier.push_back(samplePath(p.path, 1.0));
-    }
-    view_->setEarlierPlans(earlier);
-    panel_->setCounts(procedure_->replans(), procedure_->tipUpdates());
-    if (!procedure_->insertionUnderway()) {
-        view_->setPredictedTip(std::nullopt);
-        view_->setMeasuredTip(std::nullopt, false);
-        view_->setNeedleTrace({});
-    }
-}
-
-void MainWindow::onTelemetry(const std::vector<TelemetrySample>& batch) {
-    for (const TelemetrySample& s : batch) {
-        dc_plot_->addTelemetry(s);
-        error_plots_->addTelemetry(s);
-    }
-    plots_dirty_ = true;
-}
-
-void MainWindow::onFrame() {
-    camera_->publishPrior(procedure_->trackingPrior());
-    const auto& latest = procedure_->digest().latest();
-    const bool live = latest && procedure_->insertionUnderway();
-    if (live) {
-        view_->setPredictedTip(Configuration{{latest->model_tip_x_mm, latest->model_tip_y_mm},
-                                             latest->model_tip_angle_rad});
-        view_->setNeedleTrace(procedure_->digest().modelTrace());
-        if (slicer_) {
-            slicer_->publishTip(Configuration{{latest->model_tip_x_mm, latest->model_tip_y_mm},
-                                              latest->model_tip_angle_rad});
-        }
-    }
-    // The view repaints at up to 30 Hz; plots and numbers at 10 Hz, which is as fast as an
-    // operator reads them and a third of the drawing cost.
-    if (++frame_count_ % 3 != 0) {
-        return;
-    }
-    if (plots_dirty_) {
-        dc_plot_->refresh();
-        error_plots_->refresh();
-        plots_dirty_ = false;
-    }
-    if (live) {
-        panel_->setTelemetry(*latest, document_.scenario().needle.max_depth_mm);
-        panel_->setDistanceToTarget(procedure_->distanceToTarget());
-        panel_->setLoopStatistics(procedure_->digest().loopStatistics(),
-                                  parts_.config->control_loop.rate_hz);
-    }
-    panel_->setCounts(procedure_->replans(), procedure_->tipUpdates());
-    panel_->setCurvature(document_.scenario().needle.kappa_max_per_mm,
-                         procedure_->curvatureRatio());
-    panel_->setDiagnostics(view_->medianPaintMs(), probe_->latencyP99Ms());
-    updateSlicerPanel();
-    if (camera_->isOpen()) {
-        panel_->setCameraRate(camera_->measuredFps(), camera_->lastProcessingMs());
-    }
 }
 
 void MainWindow::onNotice(NoticeBanner::Severity severity, const QString& key, const QString& what,
@@ -310,7 +209,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
         }
         procedure_->stop();
     }
-    if (!maybeDiscardChanges()) {
+    if (!files_->maybeDiscardChanges()) {
         event->ignore();
         return;
     }

@@ -4,18 +4,18 @@
 
 #include <QActionGroup>
 #include <QMainWindow>
-#include <QPointer>
-#include <QTimer>
 
-#include "app/console/calibration_rig.h"
 #include "app/console/camera_pipeline.h"
+#include "app/console/console_calibration.h"
+#include "app/console/console_files.h"
 #include "app/console/console_parts.h"
 #include "app/console/event_loop_probe.h"
+#include "app/console/insertion_display.h"
 #include "app/console/log_panel.h"
 #include "app/console/notice_banner.h"
 #include "app/console/procedure_controller.h"
 #include "app/console/procedure_panel.h"
-#include "hw/link/slicer_server.h"
+#include "app/console/slicer_publisher.h"
 #include "widgets/calibration/calibration_wizard.h"
 #include "widgets/common/scenario_document.h"
 #include "widgets/plots/procedure_plots.h"
@@ -27,9 +27,10 @@ class QToolButton;
 
 namespace needlesteer::console {
 
-// The operator console's main window. It only wires: the scenario document, the plane view
-// and its tools, the procedure controller (planner, rig), the panels and the run controls.
-// Window layout and recent files persist in QSettings.
+// The operator console's main window. It only composes and wires: the scenario document and
+// its files, the plane view and its tools, the procedure controller (planner, rig), what the
+// console shows of it, the docked panels, the camera and its calibration, 3D Slicer and the
+// run controls. The window layout persists in QSettings.
 class MainWindow : public QMainWindow {
     Q_OBJECT
 
@@ -42,9 +43,12 @@ class MainWindow : public QMainWindow {
 
     // Opens a scenario file; on error shows what is wrong and changes nothing. Returns
     // whether it was opened.
-    bool openScenarioFile(const QString& path);
-    bool saveScenarioFile(const QString& path);
-    void loadDefaultScenario();
+    bool openScenarioFile(const QString& path) { return files_->openScenarioFile(path); }
+    bool saveScenarioFile(const QString& path) { return files_->saveScenarioFile(path); }
+    void loadDefaultScenario() { files_->loadDefaultScenario(); }
+    // Opens a recorded session in a review window (File > Open session); false with a
+    // notice when the file is not a readable session.
+    bool openSessionFile(const QString& path) { return files_->openSessionFile(path); }
 
     // The parts, for tests and the screenshot script.
     widgets::ScenarioDocument* document() { return &document_; }
@@ -58,11 +62,11 @@ class MainWindow : public QMainWindow {
     QAction* action(const QString& name) const;  // by object name: "plan", "start", "stop"...
     QToolButton* stopButton() const { return stop_button_; }
     CameraPipeline* camera() const { return camera_; }
-    link::SlicerServer* slicerServer() const { return slicer_.get(); }
+    link::SlicerServer* slicerServer() const { return slicer_->server(); }
     ControllerLink* controllerLink() const { return parts_.link.get(); }
     // Tools > Calibrate camera: the wizard, non-modal to the procedure (the camera keeps
     // running). Returns the open wizard (the same one while it is open).
-    widgets::CalibrationWizard* showCalibrationWizard();
+    widgets::CalibrationWizard* showCalibrationWizard() { return calibration_->show(); }
     const RigConfig& rigConfig() const { return *parts_.config; }
     // The simulated world the simulated camera films (null on a real rig): what the image
     // shows, for tests that play the operator looking at it.
@@ -73,7 +77,7 @@ class MainWindow : public QMainWindow {
 
   private:
     void buildView();
-    void buildDocks();
+    void logStartup();
     void buildActions();
     void buildToolActions();
     void buildMenus();
@@ -83,34 +87,12 @@ class MainWindow : public QMainWindow {
     void connectControllerLink();
     void updateRunControls();
     void onPhaseChanged(RunPhase phase, const QString& detail);
-    void onPlanChanged();
-    void onTelemetry(const std::vector<TelemetrySample>& batch);
-    void onFrame();
     void buildCamera();
-    void buildSlicer();  // main_window_slicer.cpp
-    void publishSlicerTarget();
-    void publishSlicerFrame(const ProcessedFrame& frame);
-    void updateSlicerPanel();
     void onCameraFrame(const ProcessedFrame& frame);
     void updateCameraForPhase(RunPhase phase);
-    void applyCalibration(const QString& file, const vision::CameraCalibration& calibration,
-                          std::optional<double> kappa_max_per_mm);
     void onNotice(NoticeBanner::Severity severity, const QString& key, const QString& what,
                   const QString& todo);
     void updateTitle();
-    void openDialog();
-    void openSessionDialog();
-
-  public:
-    // Opens a recorded session in a review window (File > Open session); false with a
-    // message box when the file is not a readable session.
-    bool openSessionFile(const QString& path);
-
-  private:
-    void saveDialog(bool ask_path);
-    bool maybeDiscardChanges();
-    void addRecentFile(const QString& path);
-    void rebuildRecentMenu();
     void showSettings();
     void showAbout();
     void restoreLayout();
@@ -129,21 +111,16 @@ class MainWindow : public QMainWindow {
     widgets::InsertionErrorPlots* error_plots_ = nullptr;
     EventLoopProbe* probe_ = nullptr;
     CameraPipeline* camera_ = nullptr;
-    std::unique_ptr<ConsoleCalibrationRig> calibration_rig_;
-    QPointer<widgets::CalibrationWizard> calibration_wizard_;
+    ConsoleFiles* files_ = nullptr;
+    ConsoleCalibration* calibration_ = nullptr;
+    SlicerPublisher* slicer_ = nullptr;
+    InsertionDisplay* display_ = nullptr;
     QActionGroup* tool_group_ = nullptr;
-    QMenu* recent_menu_ = nullptr;
     QToolButton* stop_button_ = nullptr;
     QLabel* rig_label_ = nullptr;
     QLabel* cursor_label_ = nullptr;
     QLabel* tool_label_ = nullptr;
-    QTimer frame_timer_;
-    std::unique_ptr<link::SlicerServer> slicer_;  // 3D Slicer, when slicer.listen is set
-    QString slicer_address_;
-    QElapsedTimer slicer_frame_clock_;
     link::LinkState link_state_ = link::LinkState::Disconnected;  // last logged
-    bool plots_dirty_ = false;
-    std::uint64_t frame_count_ = 0;
     RunPhase last_phase_ = RunPhase::Editing;
 };
 

@@ -76,15 +76,11 @@ void MainWindow::buildActions() {
     auto* open_session =
         makeAction(QStringLiteral("openSession"), tr("Open s&ession…"), QKeySequence(tr("Ctrl+E")),
                    tr("Review a recorded insertion (video, overlays, plots, events)"));
-    connect(open_session, &QAction::triggered, this, &MainWindow::openSessionDialog);
-    connect(open, &QAction::triggered, this, &MainWindow::openDialog);
-    connect(save, &QAction::triggered, this, [this] { saveDialog(false); });
-    connect(save_as, &QAction::triggered, this, [this] { saveDialog(true); });
-    connect(example, &QAction::triggered, this, [this] {
-        if (maybeDiscardChanges()) {
-            loadDefaultScenario();
-        }
-    });
+    connect(open_session, &QAction::triggered, files_, &ConsoleFiles::openSessionDialog);
+    connect(open, &QAction::triggered, files_, &ConsoleFiles::openDialog);
+    connect(save, &QAction::triggered, files_, [this] { files_->saveDialog(false); });
+    connect(save_as, &QAction::triggered, files_, [this] { files_->saveDialog(true); });
+    connect(example, &QAction::triggered, files_, &ConsoleFiles::openExample);
     connect(quit, &QAction::triggered, this, &QWidget::close);
 
     // Editing.
@@ -165,7 +161,7 @@ void MainWindow::buildToolActions() {
 void MainWindow::buildMenus() {
     QMenu* file = menuBar()->addMenu(tr("&File"));
     file->addAction(action(QStringLiteral("open")));
-    recent_menu_ = file->addMenu(tr("Open &recent"));
+    files_->setRecentMenu(file->addMenu(tr("Open &recent")));
     file->addAction(action(QStringLiteral("openExample")));
     file->addAction(action(QStringLiteral("openSession")));
     file->addSeparator();
@@ -173,7 +169,6 @@ void MainWindow::buildMenus() {
     file->addAction(action(QStringLiteral("saveAs")));
     file->addSeparator();
     file->addAction(action(QStringLiteral("quit")));
-    rebuildRecentMenu();
 
     QMenu* edit = menuBar()->addMenu(tr("&Edit"));
     edit->addAction(action(QStringLiteral("undo")));

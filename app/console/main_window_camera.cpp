@@ -58,7 +58,8 @@ void MainWindow::buildCamera() {
         makeAction(QStringLiteral("calibrate"), tr("&Calibrate camera…"), QKeySequence(),
                    tr("Chessboard rectification, resolution and the needle's natural "
                       "curvature"));
-    connect(calibrate, &QAction::triggered, this, [this] { showCalibrationWizard(); });
+    calibration_ = new ConsoleCalibration(this, *camera_, *parts_.config, document_, *log_);
+    connect(calibrate, &QAction::triggered, calibration_, [this] { calibration_->show(); });
 
     auto* tracking = makeAction(QStringLiteral("tracking"), tr("Automatic tip tracking"),
                                 QKeySequence(tr("Ctrl+T")),
@@ -76,56 +77,11 @@ void MainWindow::buildCamera() {
             });
 }
 
-widgets::CalibrationWizard* MainWindow::showCalibrationWizard() {
-    if (calibration_wizard_) {
-        calibration_wizard_->raise();
-        calibration_wizard_->activateWindow();
-        return calibration_wizard_;
-    }
-    calibration_rig_ =
-        std::make_unique<ConsoleCalibrationRig>(*camera_, *parts_.config, document_.scenario());
-    const QString default_file = QString::fromStdString(
-        parts_.config->camera.calibration_file.empty()
-            ? (InsertionRecording::defaultFolder().parent_path() / "calibration.json").string()
-            : parts_.config->camera.calibration_file);
-    auto* wizard = new widgets::CalibrationWizard(*calibration_rig_, default_file, this);
-    wizard->setAttribute(Qt::WA_DeleteOnClose);
-    connect(camera_, &CameraPipeline::rawFrameReady, wizard,
-            &widgets::CalibrationWizard::setLiveFrame);
-    connect(wizard, &widgets::CalibrationWizard::calibrationSaved, this,
-            &MainWindow::applyCalibration);
-    calibration_wizard_ = wizard;
-    wizard->show();
-    return wizard;
-}
-
-void MainWindow::applyCalibration(const QString& file, const vision::CameraCalibration& calibration,
-                                  std::optional<double> kappa_max_per_mm) {
-    camera_->useCalibration(calibration);
-    log_->log(LogLevel::Info, tr("Calibration saved to %1 and in force: RMS %2 mm, %3 px/mm.")
-                                  .arg(file)
-                                  .arg(calibration.rms_error_mm, 0, 'f', 3)
-                                  .arg(calibration.px_per_mm, 0, 'f', 1));
-    if (parts_.config->camera.source == CameraSource::Simulated) {
-        // The simulated camera is aimed at each scenario's workspace anew: opening another
-        // scenario re-aims and recalibrates it, so the file is not made the configured one.
-        log_->log(LogLevel::Info, tr("Simulated camera: this calibration holds until another "
-                                     "scenario is opened."));
-    } else {
-        parts_.config->camera.calibration_file = file.toStdString();
-    }
-    if (kappa_max_per_mm && document_.setNeedleCurvature(*kappa_max_per_mm)) {
-        log_->log(LogLevel::Info, tr("The scenario's natural curvature is now %1 1/mm (identified; "
-                                     "Undo restores the previous value).")
-                                      .arg(*kappa_max_per_mm, 0, 'g', 4));
-    }
-}
-
 void MainWindow::onCameraFrame(const ProcessedFrame& frame) {
     if (!frame.rectified.empty()) {
         view_->setCameraFrame(widgets::toQImage(frame.rectified), frame.px_per_mm);
     }
-    publishSlicerFrame(frame);
+    slicer_->publishFrame(frame);
     procedure_->onCameraFrame(frame);
 }
 

@@ -46,8 +46,8 @@ void ProcedureRunner::carryOut(double t_s, SupervisorActions& actions, Superviso
                 rig_ = rig_factory_(reason);
             }
             if (!rig_) {
-                supervisor_.rigStarted(t_s, false,
-                                       reason.empty() ? "no rig is configured" : reason, more);
+                supervisor_.rigStarted(t_s, false, reason.empty() ? "no rig is configured" : reason,
+                                       more);
             } else if (!rig_->loadSchedule(start->schedule, reason) ||
                        !rig_->startInsertion(reason)) {
                 rig_.reset();

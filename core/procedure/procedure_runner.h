@@ -33,7 +33,7 @@ class ProcedureRunner {
     ~ProcedureRunner();  // holds the motion of a rig still in use
 
     struct Step {
-        SupervisorActions actions;  // the host's actions, in order
+        SupervisorActions actions;               // the host's actions, in order
         std::vector<TelemetrySample> telemetry;  // drained from the rig in this step
     };
     // One step at the host's time `t_s`, with what the operator did, the scenario as it is

@@ -212,8 +212,7 @@ void InsertionSupervisor::requestAdaptiveReplan(double t_s, const Configuration&
                                                   std::to_string(id) + ")."});
 }
 
-void InsertionSupervisor::planned(double t_s, const PlanOutcome& outcome,
-                                  SupervisorActions& out) {
+void InsertionSupervisor::planned(double t_s, const PlanOutcome& outcome, SupervisorActions& out) {
     if (outcome.request_id == 0 || outcome.request_id != pending_request_) {
         return;  // superseded: a newer request is on its way, or cancelled
     }
@@ -240,9 +239,9 @@ void InsertionSupervisor::onInitialPlan(double, const PlanOutcome& outcome,
                                         : (outcome.failure.empty() ? "no_path" : outcome.failure);
         out.push_back(action::PlanChanged{});
         const std::string reason = outcome.reason.empty() ? "no path found" : outcome.reason;
-        out.push_back(action::Log{LogLevel::Warning, "No plan: " + reason + " (" +
-                                                         text::fixed(outcome.planning_time_ms, 0) +
-                                                         " ms)"});
+        out.push_back(action::Log{
+            LogLevel::Warning,
+            "No plan: " + reason + " (" + text::fixed(outcome.planning_time_ms, 0) + " ms)"});
         out.push_back(action::Notify{
             NoticeSeverity::Warning, "plan-failed", "No path reaches the target: " + reason + ".",
             "Move the target or the entry, shrink an obstacle or the safety margin, then Plan "
@@ -286,10 +285,10 @@ void InsertionSupervisor::onAdaptivePlan(double, const PlanOutcome& outcome,
     out.push_back(action::RecordPlan{sessionTime(), outcome, true, how});
     out.push_back(action::LoadSchedule{outcome.schedule});
     out.push_back(action::PlanChanged{});
-    out.push_back(action::Log{LogLevel::Info,
-                              std::string("Replanned (") +
-                                  (outcome.adjusted ? "arcs adjusted" : "new path") +
-                                  "): " + text::planSummary(outcome) + "."});
+    out.push_back(
+        action::Log{LogLevel::Info, std::string("Replanned (") +
+                                        (outcome.adjusted ? "arcs adjusted" : "new path") +
+                                        "): " + text::planSummary(outcome) + "."});
     if (!outcome.reaches_target) {
         out.push_back(action::Notify{NoticeSeverity::Warning, "replan-misses",
                                      "The adapted plan no longer reaches the target.",

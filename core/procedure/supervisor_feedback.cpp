@@ -31,17 +31,17 @@ void InsertionSupervisor::correctTip(double t_s, const Configuration& click,
     ++tip_updates_;
     const double depth = estimatedDepth();
     const double t = sessionTime();
-    out.push_back(action::CorrectTip{
-        {applied.position.x(), applied.position.y(), applied.angle_rad, depth}});
+    out.push_back(
+        action::CorrectTip{{applied.position.x(), applied.position.y(), applied.angle_rad, depth}});
     out.push_back(action::TipApplied{t, applied});
     record(tipUpdateEvent(t, applied, "operator"), out);
-    out.push_back(action::Log{
-        LogLevel::Info, "Tip correction " + std::to_string(tip_updates_) + " at depth " +
-                            mm(depth) + " mm: (" + mm(applied.position.x()) + ", " +
-                            mm(applied.position.y()) + ") mm, " +
-                            fixed(radToDeg(applied.angle_rad), 1) + " deg (dragged " +
-                            fixed(radToDeg(click.angle_rad), 1) +
-                            " deg, fused with the path since the last known point)."});
+    out.push_back(
+        action::Log{LogLevel::Info, "Tip correction " + std::to_string(tip_updates_) +
+                                        " at depth " + mm(depth) + " mm: (" +
+                                        mm(applied.position.x()) + ", " + mm(applied.position.y()) +
+                                        ") mm, " + fixed(radToDeg(applied.angle_rad), 1) +
+                                        " deg (dragged " + fixed(radToDeg(click.angle_rad), 1) +
+                                        " deg, fused with the path since the last known point)."});
     requestAdaptiveReplan(t_s, applied, depth, "tip correction", out);
 }
 
@@ -54,9 +54,8 @@ void InsertionSupervisor::frame(double t_s, const FrameObservation& f, Superviso
     if (!f.tracked || !underway) {
         return;
     }
-    out.push_back(action::TrackedTip{f.tip_found ? std::optional<Configuration>(f.tip)
-                                                 : std::nullopt,
-                                     f.track_state});
+    out.push_back(action::TrackedTip{
+        f.tip_found ? std::optional<Configuration>(f.tip) : std::nullopt, f.track_state});
     if (f.track_state != track_state_) {
         if (f.track_state == "lost" && automatic_tracking_) {
             out.push_back(
@@ -107,11 +106,10 @@ bool InsertionSupervisor::learnCurvature(double heading_rad, SupervisorActions& 
         return false;
     }
     const double kappa = scenario_.needle.kappa_max_per_mm * *r;
-    out.push_back(action::Log{LogLevel::Info,
-                              "The needle curves " + fixed(*r * 100.0, 0) +
-                                  " % of the identified kappa_max: planning with " +
-                                  text::general(kappa) + " /mm (radius " +
-                                  fixed(1.0 / kappa, 0) + " mm) from now on."});
+    out.push_back(action::Log{LogLevel::Info, "The needle curves " + fixed(*r * 100.0, 0) +
+                                                  " % of the identified kappa_max: planning with " +
+                                                  text::general(kappa) + " /mm (radius " +
+                                                  fixed(1.0 / kappa, 0) + " mm) from now on."});
     record(logEvent(sessionTime(), "info", "curvature ratio " + std::to_string(*r) + " fitted"),
            out);
     return true;

@@ -43,8 +43,8 @@ struct OperatorCommand {
         Resume,
         Stop,  // never refused
         Reset,
-        CorrectTip,             // a click on the tip, dragged along the needle
-        SetAutomaticTracking,   // the tracked tip takes the place of the clicks
+        CorrectTip,            // a click on the tip, dragged along the needle
+        SetAutomaticTracking,  // the tracked tip takes the place of the clicks
     };
     Kind kind = Kind::Stop;
     Configuration tip;  // CorrectTip: the clicked position, the dragged heading

@@ -29,8 +29,8 @@ inline std::string general(double value) {
 
 // "2 arc(s), 121.9 mm, planned in 3.4 ms".
 inline std::string planSummary(const PlanOutcome& p) {
-    return std::to_string(p.path.size()) + " arc(s), " + mm(p.path_length_mm) +
-           " mm, planned in " + fixed(p.planning_time_ms, 1) + " ms";
+    return std::to_string(p.path.size()) + " arc(s), " + mm(p.path_length_mm) + " mm, planned in " +
+           fixed(p.planning_time_ms, 1) + " ms";
 }
 
 }  // namespace needlesteer::text

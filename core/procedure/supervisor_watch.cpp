@@ -48,8 +48,8 @@ void InsertionSupervisor::checkRigFault(const RigStatus& rig, SupervisorActions&
     if ((rig.fault_flags | step_fault_flags_) != 0) {
         raiseFault("The control loop stopped the motion: " +
                        (rig.fault.empty() ? std::string("a fault") : rig.fault) + ".",
-                   "The arm holds its pose. Read the log, fix the cause, then Reset.",
-                   "rig_fault", out);
+                   "The arm holds its pose. Read the log, fix the cause, then Reset.", "rig_fault",
+                   out);
     } else if (rig.refused) {
         raiseFault("The rig refused the insertion: " + rig.fault + ".",
                    "The arm holds its pose. Read the log, fix the cause, then Reset.",
@@ -104,8 +104,8 @@ void InsertionSupervisor::checkTipPosition(SupervisorActions& out) {
         return;
     }
     near_obstacle_ = nearest;
-    const std::string what = "The needle tip is " + mm(clearance) + " mm from the obstacle '" +
-                             id + "', inside its safety margin of " +
+    const std::string what = "The needle tip is " + mm(clearance) + " mm from the obstacle '" + id +
+                             "', inside its safety margin of " +
                              text::general(scenario_.safety_margin_mm) + " mm.";
     out.push_back(action::Log{LogLevel::Warning, what});
     record(faultEvent(sessionTime(), "near_obstacle", what), out);
@@ -183,10 +183,10 @@ void InsertionSupervisor::checkCameraStall(double t_s, SupervisorActions& out) {
                           ": no camera frame for " + std::to_string(ms) + " ms"),
            out);
     if (go_on) {
-        out.push_back(action::Log{LogLevel::Warning,
-                                  "No camera frame for " + std::to_string(ms) +
-                                      " ms: the insertion continues on the model "
-                                      "(camera.stall_policy \"continue\")."});
+        out.push_back(
+            action::Log{LogLevel::Warning, "No camera frame for " + std::to_string(ms) +
+                                               " ms: the insertion continues on the model "
+                                               "(camera.stall_policy \"continue\")."});
         out.push_back(action::Notify{
             NoticeSeverity::Warning, "camera-stall",
             "The camera has sent no frame for " + seconds +
@@ -196,8 +196,8 @@ void InsertionSupervisor::checkCameraStall(double t_s, SupervisorActions& out) {
     }
     out.push_back(action::HoldMotion{});
     state_.pause();
-    out.push_back(action::Log{LogLevel::Error,
-                              "PAUSED: no camera frame for " + std::to_string(ms) + " ms."});
+    out.push_back(
+        action::Log{LogLevel::Error, "PAUSED: no camera frame for " + std::to_string(ms) + " ms."});
     out.push_back(action::Notify{
         NoticeSeverity::Fault, "camera-stall",
         automatic_tracking_

@@ -46,8 +46,7 @@ void LocalRig::open() {
     schedule_loaded_ = false;
     if (!run_->robot.configure() || !run_->robot.activate()) {
         throw std::runtime_error(std::string(run_->hardware.robot->name()) +
-                                 " did not become active (" + toString(run_->robot.state()) +
-                                 ")");
+                                 " did not become active (" + toString(run_->robot.state()) + ")");
     }
     switch (options_.clock) {
         case RigClock::RealTime:

@@ -65,8 +65,8 @@ enum class RigClock { RealTime, Paced, Stepped };
 
 struct LocalRigOptions {
     RigClock clock = RigClock::RealTime;
-    LoopOptions loop;      // RealTime: rate, late wake-up limit, priority, memory locking
-    double speed = 10.0;   // Paced: simulated seconds per wall-clock second
+    LoopOptions loop;         // RealTime: rate, late wake-up limit, priority, memory locking
+    double speed = 10.0;      // Paced: simulated seconds per wall-clock second
     ControllerLimits limits;  // max_depth_mm is lowered to the steering configuration's
 };
 

@@ -64,6 +64,26 @@ TEST_F(MainWindowTest, OpensOnThePaperExampleWithStopAlwaysAvailable) {
 
 // File > Open session: a recorded insertion opens in a review window; a file that is not a
 // session says so in the banner and opens nothing.
+// A 1366x768 laptop screen: the docks' minimum sizes no longer add up to more than it (they
+// were 1440x1309 px), the window takes that size, and the plane view keeps most of it with
+// every dock still shown.
+TEST_F(MainWindowTest, FitsALaptopScreenWithTheViewKeepingMostOfIt) {
+    const QSize minimum = window->minimumSizeHint();
+    EXPECT_LE(minimum.width(), 1366);
+    EXPECT_LE(minimum.height(), 768);
+    window->resize(1366, 768);
+    QApplication::processEvents();
+    EXPECT_EQ(window->size(), QSize(1366, 768));
+    const QSize view = window->planeView()->size();
+    EXPECT_GT(view.width() * view.height(), 1366 * 768 / 3) << view.width() << "x" << view.height();
+    for (const char* dock : {"procedureDock", "errorsDock", "dutyCycleDock", "logDock"}) {
+        const auto* d = window->findChild<QWidget*>(QString::fromLatin1(dock));
+        ASSERT_NE(d, nullptr) << dock;
+        EXPECT_TRUE(d->isVisible()) << dock;
+        EXPECT_GT(d->height(), 60) << dock;
+    }
+}
+
 TEST_F(MainWindowTest, OpenSessionReviewsARecordedInsertionAndRefusesOtherFiles) {
     QTemporaryDir dir;
     const std::string file = (dir.path() + QStringLiteral("/run.nsession.sqlite")).toStdString();

@@ -21,10 +21,10 @@ class ConsoleHost : public sim::ProcedureHost {
   public:
     explicit ConsoleHost(sim::HostParts parts) : parts_(std::move(parts)) {
         document_.reset(parts_.scenario, QString());
-        ProcedureController::RigFactory rigs =
-            [factory = parts_.rig_factory](const Scenario&, std::string& error) {
-                return factory(error);
-            };
+        ProcedureController::RigFactory rigs = [factory = parts_.rig_factory](const Scenario&,
+                                                                              std::string& error) {
+            return factory(error);
+        };
         controller_ = std::make_unique<ProcedureController>(
             &document_, *parts_.planner, std::move(rigs), [this] { return now_; }, nullptr,
             parts_.policy);
@@ -104,10 +104,9 @@ void expectTheSameRun(sim::FeedbackMode feedback, std::uint64_t seed) {
     options.seed = seed;
     const Scenario scenario = paperSingleArc();
     const sim::SimulationResult direct = sim::simulateInsertion(scenario, options);
-    const sim::SimulationResult console =
-        sim::simulateInsertion(scenario, options, [](sim::HostParts parts) {
-            return std::make_unique<ConsoleHost>(std::move(parts));
-        });
+    const sim::SimulationResult console = sim::simulateInsertion(
+        scenario, options,
+        [](sim::HostParts parts) { return std::make_unique<ConsoleHost>(std::move(parts)); });
     ASSERT_EQ(direct.end_reason, "plan_complete");
     EXPECT_EQ(console.end_reason, direct.end_reason);
     EXPECT_NEAR(console.final_error_mm, direct.final_error_mm, 1e-6);

@@ -86,7 +86,12 @@ TEST(ControllerEndToEnd, ARemoteInsertionReachesTheSameFinalErrorAsInProcess) {
         R"(simulation truth at the end: .* error to the target ([0-9.]+) mm)", 60.0);
     ASSERT_TRUE(finished) << controller.allOutput();
     const double remote_error = std::stod((*finished)[1].str());
-    ASSERT_TRUE(controller.waitForLine("RUNNING -> FINISHED", 5.0)) << controller.allOutput();
+    // The state change and the truth are logged in the same cycle of the service, in either
+    // order.
+    const bool finished_first =
+        controller.allOutput().find("RUNNING -> FINISHED") != std::string::npos;
+    ASSERT_TRUE(finished_first || controller.waitForLine("RUNNING -> FINISHED", 5.0))
+        << controller.allOutput();
 
     std::cout << "final error: in-process " << local.final_error_mm << " mm, remote "
               << remote_error << " mm (" << schedule.count << " segments to "

@@ -219,6 +219,31 @@ TEST(TrackCommand, RefusesBadCalibrationsAndInputsNamingTheFile) {
     EXPECT_NE(r.err.find("X,Y,DEG"), std::string::npos);
 }
 
+// An entry outside what the camera sees is refused up front, with both the entry and the
+// view's extent, instead of "no needle where it was expected" at every frame.
+TEST(TrackCommand, AnEntryOutsideTheCalibratedViewIsRefusedWithBothExtents) {
+    const Calibrated c = calibrateOnDisk("track_outside");
+    const fs::path frames = c.dir / "frames";
+    fs::create_directories(frames);
+    cv::imwrite((frames / "a.png").string(),
+                cv::Mat(720, 1280, CV_8UC3, cv::Scalar(100, 100, 100)));
+    CommandRun r = run(
+        "track", {frames.string(), "--calibration", c.calibration.string(), "--entry", "500,5,90"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_TRUE(r.out.empty());
+    EXPECT_NE(r.err.find("the entry (500.0, 5.0) mm lies outside the calibrated view, which "
+                         "covers x in [0, "),
+              std::string::npos)
+        << r.err;
+    r = run("track",
+            {frames.string(), "--calibration", c.calibration.string(), "--entry", "40,-3,90"});
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("lies outside the calibrated view"), std::string::npos) << r.err;
+    r = run("track",
+            {frames.string(), "--calibration", c.calibration.string(), "--entry", "40,5,90"});
+    EXPECT_EQ(r.err.find("outside the calibrated view"), std::string::npos) << r.err;
+}
+
 void writeArc(const fs::path& path, double kappa, double noise, unsigned seed, bool header = true) {
     std::mt19937 rng(seed);
     std::normal_distribution<double> n(0.0, noise);

@@ -96,8 +96,7 @@ TEST(InsertionSupervisor, StartRecordsTheSessionOnlyOnceTheRigHasStarted) {
     h.supervisor.rigStarted(h.t, false, "the arm is not homed", refused);
     EXPECT_EQ(h.supervisor.phase(), RunPhase::Planned);
     ASSERT_TRUE(notified(refused, "rig-start"));
-    EXPECT_NE(first<action::Notify>(refused)->what.find("the arm is not homed"),
-              std::string::npos);
+    EXPECT_NE(first<action::Notify>(refused)->what.find("the arm is not homed"), std::string::npos);
 
     h.command(OperatorCommand::of(Kind::Start));
     SupervisorActions started;
@@ -184,9 +183,9 @@ TEST(InsertionSupervisor, AnAdaptivePlanGoesToTheRigAndIsRecordedAsAReplan) {
         h.command(OperatorCommand::correctTip({{41.0, 25.0}, degToRad(90.0)}));
     const auto* request = first<action::RequestPlan>(asked);
     ASSERT_NE(request, nullptr);
-    const SupervisorActions a = h.plans(answer(request->request.id, PlanRequest::Kind::Adaptive,
-                                               {{41.0, 25.0}, degToRad(90.0)}, 20.0,
-                                               {{-0.0004, 50.0}, {0.0, 50.0}}));
+    const SupervisorActions a =
+        h.plans(answer(request->request.id, PlanRequest::Kind::Adaptive,
+                       {{41.0, 25.0}, degToRad(90.0)}, 20.0, {{-0.0004, 50.0}, {0.0, 50.0}}));
     const auto* load = first<action::LoadSchedule>(a);
     ASSERT_NE(load, nullptr);
     EXPECT_EQ(load->schedule.count, 2);

@@ -160,7 +160,8 @@ struct SupervisorHarness {
                      {{0.0, 120.0}}));
         ASSERT_EQ(supervisor.phase(), RunPhase::Planned);
         t += 0.1;
-        const SupervisorActions started = command(OperatorCommand::of(OperatorCommand::Kind::Start));
+        const SupervisorActions started =
+            command(OperatorCommand::of(OperatorCommand::Kind::Start));
         ASSERT_NE(first<action::StartRig>(started), nullptr);
         SupervisorActions out;
         supervisor.rigStarted(t, true, "the test rig", out);

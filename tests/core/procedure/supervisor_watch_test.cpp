@@ -134,7 +134,7 @@ TEST(SupervisorTipChecks, InsideAnObstacleIsAFaultAndInsideItsMarginWarnsOnce) {
               std::string::npos)
         << first<action::Notify>(a)->what;
     a = h.step(in);
-    EXPECT_FALSE(notified(a, "near-obstacle"));  // once per obstacle
+    EXPECT_FALSE(notified(a, "near-obstacle"));               // once per obstacle
     in.telemetry = {sample(h.t, 51.0, {{42.0, 60.0}, 0.0})};  // 3 mm: out of the margin
     a = h.step(in);
     EXPECT_EQ(count<action::ClearNotice>(a), 1);
