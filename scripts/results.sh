@@ -10,12 +10,14 @@ RUNS=${RUNS:-50}
 RUNS_OTHER=${RUNS_OTHER:-20}
 cmake --preset release >/dev/null
 cmake --build build/release --target needlesteer >/dev/null
-exe=build/release/app/needlesteer
 out=docs/results.md
 figures=docs/results
 mkdir -p "$figures"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# Every run of one binary, whatever is rebuilt meanwhile.
+cp build/release/app/needlesteer "$tmp/needlesteer"
+exe=$tmp/needlesteer
 # The previous tables, to say what changed: "scenario|label|median|reached" per row.
 previous=$tmp/previous.txt
 : >"$previous"

@@ -51,9 +51,11 @@ foreach(component common view plots calibration review)
 endforeach()
 needlesteer_test_folder(app gui needlesteer_app needlesteer_qt_test_main
     $<TARGET_OBJECTS:needlesteer_resources>)
-# The headless closed-loop simulation (sim/) and the commands (app/cli): no display.
-# Label `app`: they link the whole application, so the asan run (label `unit`, core and hw)
-# does not rebuild the console under the sanitizers.
+# The headless closed-loop simulation (sim/, core and hw only) and the commands (app/cli,
+# the whole application): no display. Label `app`: the commands would rebuild the console
+# under the sanitizers, and the simulations' long closed loops (minutes of simulated time
+# each) would take the asan run past its budget; the procedure they run is covered there by
+# tests/core/procedure and the rig by tests/hw.
 needlesteer_test_folder(sim app needlesteer_sim GTest::gtest_main)
 needlesteer_test_folder(app/cli app needlesteer_app GTest::gtest_main)
 

@@ -34,7 +34,8 @@ widgets::CalibrationWizard* ConsoleCalibration::show() {
     wizard->setAttribute(Qt::WA_DeleteOnClose);
     connect(&camera_, &CameraPipeline::rawFrameReady, wizard,
             &widgets::CalibrationWizard::setLiveFrame);
-    connect(wizard, &widgets::CalibrationWizard::calibrationSaved, this, &ConsoleCalibration::apply);
+    connect(wizard, &widgets::CalibrationWizard::calibrationSaved, this,
+            &ConsoleCalibration::apply);
     wizard_ = wizard;
     wizard->show();
     return wizard;

@@ -72,8 +72,8 @@ ConsoleDocks buildConsoleDocks(QMainWindow& window, const RigConfig& config) {
 
 void resizeToScreen(QMainWindow& window) {
     QSize size(1440, 900);
-    const QScreen* screen = window.screen() != nullptr ? window.screen()
-                                                       : QGuiApplication::primaryScreen();
+    const QScreen* screen =
+        window.screen() != nullptr ? window.screen() : QGuiApplication::primaryScreen();
     if (screen != nullptr) {
         const QSize available = screen->availableGeometry().size();
         size = size.boundedTo(QSize(available.width() * 9 / 10, available.height() * 9 / 10));

@@ -62,14 +62,14 @@ void ConsoleFiles::loadDefaultScenario() {
     }
     document_.reset(load.scenario, QString());
     log_.log(LogLevel::Info,
-              tr("Opened the example '%1'.").arg(QString::fromStdString(load.scenario.name)));
+             tr("Opened the example '%1'.").arg(QString::fromStdString(load.scenario.name)));
     emit documentFileChanged();
 }
 
 bool ConsoleFiles::openScenarioFile(const QString& path) {
     if (procedure_.insertionUnderway()) {
-        emit statusMessage(
-            tr("Finish or reset the insertion before opening another scenario."), 8000);
+        emit statusMessage(tr("Finish or reset the insertion before opening another scenario."),
+                           8000);
         return false;
     }
     const ScenarioLoad load = loadScenario(path);
@@ -130,15 +130,15 @@ bool ConsoleFiles::openSessionFile(const QString& path) {
         replay = std::make_unique<SessionReplay>(path.toStdString());
     } catch (const SessionError& e) {
         log_.log(LogLevel::Error,
-                  tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())));
+                 tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())));
         emit notice(NoticeBanner::Severity::Warning, QStringLiteral("open-session"),
-                 tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())),
-                 tr("Choose a session recorded by needlesteer (.nsession.sqlite)."));
+                    tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())),
+                    tr("Choose a session recorded by needlesteer (.nsession.sqlite)."));
         return false;
     }
     for (const std::string& warning : replay->warnings()) {
         log_.log(LogLevel::Warning,
-                  tr("Session %1: %2").arg(path, QString::fromStdString(warning)));
+                 tr("Session %1: %2").arg(path, QString::fromStdString(warning)));
     }
     // The clock and its ticker live as long as the window: children created after the
     // window's own widgets, so they are deleted after them.
@@ -210,13 +210,12 @@ void ConsoleFiles::rebuildRecentMenu() {
     recent_menu_->setEnabled(!files.isEmpty());
 }
 
-
 QString ConsoleFiles::windowTitle() const {
     const QString name = document_.filePath().isEmpty()
                              ? QString::fromStdString(document_.scenario().name) + tr(" (example)")
                              : QFileInfo(document_.filePath()).fileName();
     return tr("%1%2 — needlesteer %3 operator console")
-            .arg(name, document_.isModified() ? QStringLiteral(" *") : QString(), kVersion);
+        .arg(name, document_.isModified() ? QStringLiteral(" *") : QString(), kVersion);
 }
 
 }  // namespace needlesteer::console

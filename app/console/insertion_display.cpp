@@ -95,8 +95,7 @@ void InsertionDisplay::onFrame() {
                                 p_.config->control_loop.rate_hz);
     }
     panel.setCounts(procedure.replans(), procedure.tipUpdates());
-    panel.setCurvature(p_.document->scenario().needle.kappa_max_per_mm,
-                       procedure.curvatureRatio());
+    panel.setCurvature(p_.document->scenario().needle.kappa_max_per_mm, procedure.curvatureRatio());
     panel.setDiagnostics(p_.view->medianPaintMs(), p_.probe->latencyP99Ms());
     p_.slicer->updatePanel();
     if (p_.camera->isOpen()) {

@@ -87,8 +87,7 @@ void SlicerPublisher::publishFrame(const ProcessedFrame& frame) {
 
 void SlicerPublisher::updatePanel() {
     if (server_) {
-        panel_.setSlicer(
-            tr("%1, %n client(s)", nullptr, server_->clientCount()).arg(address_));
+        panel_.setSlicer(tr("%1, %n client(s)", nullptr, server_->clientCount()).arg(address_));
     }
 }
 

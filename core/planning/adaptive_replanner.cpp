@@ -26,8 +26,7 @@ constexpr double kRelaxationSlackMm = 1e-6;
 // The margin to enforce from the tip: the problem's, or -- when the tip already is closer
 // than that to an obstacle or the border (tracking noise, a model error, a new obstacle) --
 // just under the tip's own clearance, so that the new path gets no closer than the tip is.
-double effectiveMargin(const PlanningProblem& problem) {
-    const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
+double effectiveMargin(const PlanningProblem& problem, const StateValidityChecker& plain) {
     const double tip = std::min(plain.borderClearance(problem.start.position),
                                 plain.obstacleClearance(problem.start.position));
     if (tip < problem.safety_margin_mm && tip > 2.0 * kRelaxationSlackMm) {
@@ -82,17 +81,18 @@ void AdaptiveReplanner::reset() {
 ReplanResult AdaptiveReplanner::plan(const PlanningProblem& problem,
                                      const TerminationCondition& termination) {
     reset();
-    return fromRrt(problem, termination, problem.safety_margin_mm, ReplanOutcome::planned);
+    const StateValidityChecker space(problem.workspace, problem.obstacles, 0.0);
+    return fromRrt(problem, termination, problem.safety_margin_mm, ReplanOutcome::planned, space);
 }
 
 ReplanResult AdaptiveReplanner::fromRrt(const PlanningProblem& problem,
                                         const TerminationCondition& termination, double margin_mm,
-                                        ReplanOutcome outcome,
+                                        ReplanOutcome outcome, const StateValidityChecker& space,
                                         const std::vector<Eigen::Vector2d>& waypoint_cache) {
     ArcRrtOptions options = options_;
     options.margin_override_mm = margin_mm;
     options.waypoint_cache = waypoint_cache;
-    const PlanResult rrt = ArcRrtPlanner(options).solve(problem, termination);
+    const PlanResult rrt = ArcRrtPlanner(options).solve(problem, termination, space);
     ReplanResult r;
     r.iterations = rrt.iterations;
     r.margin_mm = margin_mm;
@@ -115,8 +115,7 @@ ReplanResult AdaptiveReplanner::fromRrt(const PlanningProblem& problem,
     if (current_) {
         r.plan = *current_;
         r.message += "; the previous plan is kept but no longer reaches the target";
-        const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
-        r.min_clearance_mm = pathClearance(plain, r.plan.arcs);
+        r.min_clearance_mm = pathClearance(space.withMargin(0.0), r.plan.arcs);
     }
     return r;
 }
@@ -124,15 +123,18 @@ ReplanResult AdaptiveReplanner::fromRrt(const PlanningProblem& problem,
 ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
                                        const TerminationCondition& termination) {
     const Clock::time_point started = Clock::now();
-    const double margin = effectiveMargin(problem);
+    // The query's one validity checker: every check below shares its geometry.
+    const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
+    const double margin = effectiveMargin(problem, plain);
     if (!current_) {
-        ReplanResult r = fromRrt(problem, termination, margin, ReplanOutcome::planned);
+        ReplanResult r = fromRrt(problem, termination, margin, ReplanOutcome::planned, plain);
         r.time_ms = elapsedMs(started);
         return r;
     }
     ReplanResult r;
     r.margin_mm = margin;
-    if (const auto diagnosis = diagnoseProblem(problem, margin)) {
+    const StateValidityChecker checker = plain.withMargin(margin);
+    if (const auto diagnosis = diagnoseProblem(problem, checker)) {
         r.outcome = ReplanOutcome::kept_previous;
         r.reason = diagnosis->reason;
         r.message =
@@ -146,7 +148,6 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
     // "Adjust the path P when possible": re-fit arcs through points of the remaining plan
     // onto the target; else merge back onto the plan with a biarc; else steer first, then
     // re-fit (path_adjuster.h).
-    const StateValidityChecker checker(problem.workspace, problem.obstacles, margin);
     const ArcMotionValidator validator(checker);
     auto adjusted = refitThroughPlan(*current_, problem, validator);
     if (!adjusted) {
@@ -165,7 +166,6 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
         r.plan.start = problem.start;
         r.plan.start_depth_mm = problem.start_depth_mm;
         r.plan.arcs = shapeApproach(*adjusted, problem, validator);
-        const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
         r.min_clearance_mm = pathClearance(plain, r.plan.arcs);
         current_ = r.plan;
         reaches_target_ = true;
@@ -174,7 +174,7 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
     }
 
     // A collision in the re-fitted arcs, or a curvature beyond kappa_max: plan anew.
-    r = replanWithSlack(problem, termination, margin);
+    r = replanWithSlack(problem, termination, margin, plain);
     if (r.outcome == ReplanOutcome::kept_previous) {
         if (auto arc = closestApproach(problem, validator)) {
             const double miss = (arc->end().position - problem.target.position).norm();
@@ -190,7 +190,6 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
             r.plan.start = problem.start;
             r.plan.start_depth_mm = problem.start_depth_mm;
             r.plan.arcs = {*arc};
-            const StateValidityChecker plain(problem.workspace, problem.obstacles, 0.0);
             r.min_clearance_mm = pathClearance(plain, r.plan.arcs);
             current_ = r.plan;
             reaches_target_ = false;
@@ -209,7 +208,8 @@ ReplanResult AdaptiveReplanner::update(const PlanningProblem& problem,
 // half of it, and only then for the margin itself.
 ReplanResult AdaptiveReplanner::replanWithSlack(const PlanningProblem& problem,
                                                 const TerminationCondition& termination,
-                                                double margin_mm) {
+                                                double margin_mm,
+                                                const StateValidityChecker& space) {
     // The plan in force's points ahead, as the RRT's waypoint cache (arc_rrt_planner.h).
     const std::vector<Eigen::Vector2d> cache =
         current_ ? remainingWaypoints(*current_, problem.start_depth_mm, 2.0)
@@ -218,13 +218,13 @@ ReplanResult AdaptiveReplanner::replanWithSlack(const PlanningProblem& problem,
         for (const double fraction : {1.0, 0.5}) {
             ReplanResult r =
                 fromRrt(problem, termination, margin_mm + fraction * clearance_slack_mm_,
-                        ReplanOutcome::replanned, cache);
+                        ReplanOutcome::replanned, space, cache);
             if (r.outcome == ReplanOutcome::replanned) {
                 return r;
             }
         }
     }
-    return fromRrt(problem, termination, margin_mm, ReplanOutcome::replanned, cache);
+    return fromRrt(problem, termination, margin_mm, ReplanOutcome::replanned, space, cache);
 }
 
 std::optional<Arc> AdaptiveReplanner::closestApproach(const PlanningProblem& problem,

@@ -80,10 +80,12 @@ class AdaptiveReplanner {
   private:
     static std::optional<Arc> closestApproach(const PlanningProblem& problem,
                                               const ArcMotionValidator& validator);
+    // `space`: the problem's validity checker, built once per call of plan() or update().
     ReplanResult replanWithSlack(const PlanningProblem& problem,
-                                 const TerminationCondition& termination, double margin_mm);
+                                 const TerminationCondition& termination, double margin_mm,
+                                 const StateValidityChecker& space);
     ReplanResult fromRrt(const PlanningProblem& problem, const TerminationCondition& termination,
-                         double margin_mm, ReplanOutcome outcome,
+                         double margin_mm, ReplanOutcome outcome, const StateValidityChecker& space,
                          const std::vector<Eigen::Vector2d>& waypoint_cache = {});
 
     ArcRrtOptions options_;

@@ -131,6 +131,13 @@ PlanResult ArcRrtPlanner::solve(const PlanningProblem& problem) const {
 
 PlanResult ArcRrtPlanner::solve(const PlanningProblem& problem,
                                 const TerminationCondition& termination) const {
+    return solve(problem, termination,
+                 StateValidityChecker(problem.workspace, problem.obstacles, 0.0));
+}
+
+PlanResult ArcRrtPlanner::solve(const PlanningProblem& problem,
+                                const TerminationCondition& termination,
+                                const StateValidityChecker& space) const {
     const Clock::time_point started = Clock::now();
     PlanResult result;
     const double margin =
@@ -138,14 +145,14 @@ PlanResult ArcRrtPlanner::solve(const PlanningProblem& problem,
     result.margin_mm = margin;
     result.plan.start = problem.start;
     result.plan.start_depth_mm = problem.start_depth_mm;
-    if (const auto diagnosis = diagnoseProblem(problem, margin)) {
+    const StateValidityChecker checker = space.withMargin(margin);
+    if (const auto diagnosis = diagnoseProblem(problem, checker)) {
         result.reason = diagnosis->reason;
         result.message = diagnosis->message;
         result.planning_time_ms = elapsedMs(started);
         return result;
     }
 
-    const StateValidityChecker checker(problem.workspace, problem.obstacles, margin);
     const ArcMotionValidator validator(checker);
     const FreeSpaceSampler sampler(checker);
     const double kappa_max = problem.kappa_max_per_mm;

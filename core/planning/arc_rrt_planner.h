@@ -8,6 +8,7 @@
 #include "core/planning/plan.h"
 #include "core/planning/planning_problem.h"
 #include "core/planning/termination_condition.h"
+#include "core/planning/validity_checker.h"
 
 // The Arc-based RRT of the paper's reference [3] (section IV-A): a tree of tip configurations
 // grown by explicit arcs. Each iteration samples a point (the target with probability
@@ -64,6 +65,10 @@ class ArcRrtPlanner {
     // goal bias, until a path is found or `termination` says stop. Const and without hidden
     // state: one planner may serve several threads; the same seed gives the same path.
     PlanResult solve(const PlanningProblem& problem, const TerminationCondition& termination) const;
+    // The same, checking against `space` (the problem's workspace and obstacles, built once by
+    // the caller; its margin is replaced by the planner's).
+    PlanResult solve(const PlanningProblem& problem, const TerminationCondition& termination,
+                     const StateValidityChecker& space) const;
     // With the problem's own time limit and iteration limit.
     PlanResult solve(const PlanningProblem& problem) const;
 

@@ -79,6 +79,13 @@ bool PlanningProblem::apply(const ScenarioEvent& event) {
 }
 
 std::optional<ProblemDiagnosis> diagnoseProblem(const PlanningProblem& problem, double margin_mm) {
+    return diagnoseProblem(problem,
+                           StateValidityChecker(problem.workspace, problem.obstacles, margin_mm));
+}
+
+std::optional<ProblemDiagnosis> diagnoseProblem(const PlanningProblem& problem,
+                                                const StateValidityChecker& checker) {
+    const double margin_mm = checker.marginMm();
     auto invalid = [](std::string m) {
         return ProblemDiagnosis{PlanFailure::invalid_problem, std::move(m)};
     };
@@ -112,7 +119,6 @@ std::optional<ProblemDiagnosis> diagnoseProblem(const PlanningProblem& problem, 
                                 "no insertion depth left: at " + mm(problem.start_depth_mm) +
                                     " of at most " + mm(problem.max_depth_mm)};
     }
-    const StateValidityChecker checker(problem.workspace, problem.obstacles, margin_mm);
     if (auto d =
             diagnosePoint(checker, problem.start.position, margin_mm, "the start",
                           PlanFailure::entry_outside_workspace, PlanFailure::entry_in_obstacle)) {

@@ -7,6 +7,7 @@
 #include "core/geometry/configuration.h"
 #include "core/geometry/shapes.h"
 #include "core/planning/plan.h"
+#include "core/planning/validity_checker.h"
 #include "core/scenario/scenario.h"
 
 // One planning query of section IV-A: reach the target from the tip configuration while
@@ -46,5 +47,8 @@ struct ProblemDiagnosis {
 // and clear of every obstacle by `margin_mm` (the problem's, or a relaxed one), target not
 // beyond the depth left. nullopt when planning may proceed.
 std::optional<ProblemDiagnosis> diagnoseProblem(const PlanningProblem& problem, double margin_mm);
+// The same, with the query's validity checker (built from the problem, at its margin).
+std::optional<ProblemDiagnosis> diagnoseProblem(const PlanningProblem& problem,
+                                                const StateValidityChecker& checker);
 
 }  // namespace needlesteer

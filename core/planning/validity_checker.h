@@ -1,5 +1,6 @@
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -16,13 +17,19 @@
 // bounding-box test first. Immutable after construction: safe to share between threads.
 namespace needlesteer {
 
+// The geometry (workspace, obstacles and their bounding boxes) is built once per planning
+// query and shared, like OMPL's SpaceInformation: withMargin() gives the same space checked
+// with another margin (the problem's, a relaxed one, none) without rebuilding it.
 class StateValidityChecker {
   public:
     StateValidityChecker(Workspace workspace, std::vector<Obstacle> obstacles, double margin_mm);
 
+    // The same space, checked with `margin_mm`.
+    StateValidityChecker withMargin(double margin_mm) const;
+
     double marginMm() const { return margin_mm_; }
-    const Workspace& workspace() const { return workspace_; }
-    const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+    const Workspace& workspace() const { return space_->workspace; }
+    const std::vector<Obstacle>& obstacles() const { return space_->obstacles; }
 
     bool isValid(const Eigen::Vector2d& p) const;
 
@@ -37,10 +44,15 @@ class StateValidityChecker {
   private:
     friend class ArcMotionValidator;
 
-    Workspace workspace_;
-    std::vector<Obstacle> obstacles_;
-    std::vector<BoundingBox> obstacle_boxes_;
-    std::vector<BoundingBox> border_edge_boxes_;  // edge i joins vertex i and i+1
+    struct Space {
+        Workspace workspace;
+        std::vector<Obstacle> obstacles;
+        std::vector<BoundingBox> obstacle_boxes;
+        std::vector<BoundingBox> border_edge_boxes;  // edge i joins vertex i and i+1
+    };
+    StateValidityChecker(std::shared_ptr<const Space> space, double margin_mm);
+
+    std::shared_ptr<const Space> space_;
     double margin_mm_;
     double required_mm_;  // max(margin, 1e-9)
 };
