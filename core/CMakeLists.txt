@@ -2,7 +2,7 @@
 # Each subfolder is one component library; needlesteer_core is the folder's target and
 # links them all. The links below are the only dependencies between the components: each
 # component sees the headers of what it links and nothing else (cmake/ProjectWarnings.cmake).
-needlesteer_component(needlesteer_core_common    common    LIBS Eigen3::Eigen)
+needlesteer_component(needlesteer_core_common    common    LIBS Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_include_directories(needlesteer_core_common INTERFACE "${PROJECT_BINARY_DIR}/generated")
 needlesteer_component(needlesteer_core_geometry  geometry  LIBS needlesteer_core_common)
 needlesteer_component(needlesteer_core_scenario  scenario  LIBS needlesteer_core_geometry nlohmann_json::nlohmann_json)

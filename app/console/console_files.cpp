@@ -128,11 +128,15 @@ bool ConsoleFiles::openSessionFile(const QString& path) {
     std::unique_ptr<SessionReplay> replay;
     try {
         replay = std::make_unique<SessionReplay>(path.toStdString());
-    } catch (const SessionError& e) {
-        log_.log(LogLevel::Error,
-                 tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())));
+    } catch (const std::exception& e) {
+        // SessionError for a file that is no session; anything else is still this file's
+        // failure, shown, never the console's end.
+        const bool known = dynamic_cast<const SessionError*>(&e) != nullptr;
+        const QString what =
+            (known ? QString() : tr("internal error: ")) + QString::fromUtf8(e.what());
+        log_.log(LogLevel::Error, tr("Cannot open the session: %1").arg(what));
         emit notice(NoticeBanner::Severity::Warning, QStringLiteral("open-session"),
-                    tr("Cannot open the session: %1").arg(QString::fromUtf8(e.what())),
+                    tr("Cannot open the session: %1").arg(what),
                     tr("Choose a session recorded by needlesteer (.nsession.sqlite)."));
         return false;
     }

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QSaveFile>
 
+#include "core/common/input_file.h"
 #include "core/scenario/scenario_error.h"
 #include "core/scenario/scenario_loader.h"
 #include "core/scenario/scenario_writer.h"
@@ -12,27 +13,28 @@ namespace needlesteer::console {
 
 ScenarioLoad loadScenario(const QString& path) {
     ScenarioLoad result;
-    QFile file(path);
-    if (!file.open(QIODevice::ReadOnly)) {
-        result.error = QObject::tr("%1: cannot be read (%2)").arg(path, file.errorString());
-        return result;
-    }
-    constexpr qint64 kMaxBytes = 16 * 1024 * 1024;  // a scenario is a few kB
-    if (file.size() > kMaxBytes) {
-        result.error = QObject::tr("%1: %2 bytes is too large for a scenario (at most 16 MB)")
-                           .arg(path)
-                           .arg(file.size());
-        return result;
-    }
-    const QByteArray text = file.readAll();
     const std::string source = QFileInfo(path).fileName().toStdString();
     try {
-        result.scenario = parseScenario(text.toStdString(), source);
+        // Type and size checked before a byte is read: /dev/zero or a FIFO is refused. The
+        // built-in examples are Qt resources (":/..."), in memory and of known size.
+        std::string text;
+        if (path.startsWith(QLatin1Char(':'))) {
+            QFile resource(path);
+            if (!resource.open(QIODevice::ReadOnly)) {
+                result.error = QObject::tr("%1: no such built-in scenario").arg(path);
+                return result;
+            }
+            text = resource.readAll().toStdString();
+        } else {
+            text = readInputFile(path.toStdString(), kScenarioFile);
+        }
+        result.scenario = parseScenario(text, source);
         result.ok = true;
-    } catch (const ScenarioError& e) {
+    } catch (const InputError& e) {
         result.error = QString::fromStdString(e.what());
     } catch (const std::exception& e) {
-        result.error = QObject::tr("%1: %2").arg(QString::fromStdString(source), e.what());
+        result.error =
+            QObject::tr("%1: internal error: %2").arg(QString::fromStdString(source), e.what());
     }
     return result;
 }
@@ -41,6 +43,11 @@ QString saveScenario(const Scenario& scenario, const QString& path) {
     std::string text;
     try {
         text = writeScenario(scenario);
+        // What the console writes, every command must read back: a value out of its range
+        // is refused here, not found by the next reader.
+        parseScenario(text, QFileInfo(path).fileName().toStdString());
+    } catch (const ScenarioError& e) {
+        return QObject::tr("The scenario is not saved, it would not load again: %1").arg(e.what());
     } catch (const std::exception& e) {
         return QObject::tr("The scenario cannot be written: %1").arg(e.what());
     }

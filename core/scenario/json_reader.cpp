@@ -7,6 +7,7 @@
 #include <set>
 #include <vector>
 
+#include "core/common/strict_json.h"
 #include "core/scenario/scenario_error.h"
 
 namespace needlesteer::json_reader {
@@ -20,105 +21,14 @@ std::string formatBound(double v) {
     return j.dump();
 }
 
-// Tracks where the parser is, so a duplicate key can be reported with its full path.
-class DuplicateKeyFinder {
-  public:
-    bool operator()(int /*depth*/, Json::parse_event_t event, Json& parsed) {
-        using E = Json::parse_event_t;
-        switch (event) {
-            case E::object_start:
-                enterElement();
-                frames_.push_back(Frame{true, {}, {}, 0});
-                break;
-            case E::array_start:
-                enterElement();
-                frames_.push_back(Frame{false, {}, {}, 0});
-                break;
-            case E::key: {
-                Frame& top = frames_.back();
-                top.key = parsed.get<std::string>();
-                if (!top.keys.insert(top.key).second && !duplicate_) {
-                    duplicate_ = pathOfTop();
-                }
-                break;
-            }
-            case E::value:
-                enterElement();
-                break;
-            case E::object_end:
-            case E::array_end:
-                frames_.pop_back();
-                break;
-        }
-        return true;
-    }
-
-    const std::optional<std::string>& duplicate() const { return duplicate_; }
-
-    // Path of the value being read now (for errors the parser raises mid-value).
-    std::string currentPath() const {
-        std::string path;
-        for (const Frame& f : frames_) {
-            path = f.is_object ? Reader::child(path, f.key) : Reader::child(path, f.next);
-        }
-        return path;
-    }
-
-  private:
-    struct Frame {
-        bool is_object;
-        std::set<std::string> keys;
-        std::string key;   // objects: the key being read
-        std::size_t next;  // arrays: index of the next element
-    };
-
-    void enterElement() {
-        if (!frames_.empty() && !frames_.back().is_object) {
-            ++frames_.back().next;
-        }
-    }
-
-    // Path of the element the top frame is reading.
-    std::string pathOfTop() const {
-        std::string path;
-        for (const Frame& f : frames_) {
-            path = f.is_object ? Reader::child(path, f.key) : Reader::child(path, f.next - 1);
-        }
-        return path;
-    }
-
-    std::vector<Frame> frames_;
-    std::optional<std::string> duplicate_;
-};
-
 }  // namespace
 
 Json parseStrict(const std::string& text, const std::string& source) {
-    DuplicateKeyFinder finder;
-    Json root;
     try {
-        root = Json::parse(text, std::ref(finder));
-    } catch (const Json::parse_error& e) {
-        std::string what = e.what();
-        if (const auto p = what.find("] ");
-            what.rfind("[json.exception", 0) == 0 && p != std::string::npos) {
-            what = what.substr(p + 2);
-        }
-        std::replace(what.begin(), what.end(), '\n', ' ');
-        throw ScenarioError(source, "", "not valid JSON: " + what);
-    } catch (const Json::out_of_range& e) {
-        // nlohmann refuses numbers beyond the range of a double (e.g. 1e999) while parsing.
-        std::string what = e.what();
-        if (const auto p = what.find("] "); p != std::string::npos) {
-            what = what.substr(p + 2);
-        }
-        throw ScenarioError(source, finder.currentPath(), "expected a finite number, got " + what);
+        return parseStrictJson(text);
+    } catch (const JsonSyntaxError& e) {
+        throw ScenarioError(source, e.keyPath(), e.detail());
     }
-    if (finder.duplicate()) {
-        throw ScenarioError(source, *finder.duplicate(),
-                            "duplicate key; each key may appear only once");
-    }
-    return root;
 }
 
 void Reader::fail(const std::string& path, const std::string& detail) const {
@@ -126,11 +36,11 @@ void Reader::fail(const std::string& path, const std::string& detail) const {
 }
 
 std::string Reader::child(const std::string& path, const std::string& key) {
-    return path.empty() ? key : path + "." + key;
+    return childKeyPath(path, key);
 }
 
 std::string Reader::child(const std::string& path, std::size_t index) {
-    return path + "[" + std::to_string(index) + "]";
+    return childKeyPath(path, index);
 }
 
 std::string Reader::describe(const Json& j) {
@@ -231,6 +141,14 @@ double Reader::between(const Json& j, const std::string& path, double lo, double
     return v;
 }
 
+double Reader::inRange(const Json& j, const std::string& path, const ValueRange& range) const {
+    const double v = number(j, path);
+    if (!range.contains(v)) {
+        fail(path, "expected a number in " + toString(range) + ", got " + describe(j));
+    }
+    return v;
+}
+
 long long Reader::wholeNumber(const Json& j, const std::string& path, long long min,
                               long long max) const {
     const std::string expected = "expected a whole number between " + std::to_string(min) +
@@ -278,6 +196,23 @@ Eigen::Vector2d Reader::point(const Json& j, const std::string& path) const {
         fail(path, "expected a point [x, y], got " + describe(j));
     }
     return {number(j[0], child(path, 0)), number(j[1], child(path, 1))};
+}
+
+Eigen::Vector2d Reader::point(const Json& j, const std::string& path,
+                              const ValueRange& range) const {
+    if (!j.is_array() || j.size() != 2) {
+        fail(path, "expected a point [x, y], got " + describe(j));
+    }
+    return {inRange(j[0], child(path, 0), range), inRange(j[1], child(path, 1), range)};
+}
+
+const Json& Reader::array(const Json& j, const std::string& path, std::size_t max_items) const {
+    array(j, path);
+    if (j.size() > max_items) {
+        fail(path, "expected at most " + std::to_string(max_items) + " items, got " +
+                       std::to_string(j.size()));
+    }
+    return j;
 }
 
 }  // namespace needlesteer::json_reader

@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
+#include "core/common/value_range.h"
+
 // Strict typed reading of a parsed JSON document for the scenario loader: each call checks
 // type, finiteness and range, and throws a ScenarioError naming the key path. Internal to
 // core/scenario.
@@ -39,10 +41,16 @@ class Reader {
     double atLeast(const Json& j, const std::string& path, double min) const;
     double greaterThan(const Json& j, const std::string& path, double min) const;
     double between(const Json& j, const std::string& path, double lo, double hi) const;
+    // A finite number within `range`; the refusal names the range and the value.
+    double inRange(const Json& j, const std::string& path, const ValueRange& range) const;
     long long wholeNumber(const Json& j, const std::string& path, long long min,
                           long long max) const;
     std::uint64_t seed(const Json& j, const std::string& path) const;     // 0 .. 2^64-1
     Eigen::Vector2d point(const Json& j, const std::string& path) const;  // [x, y]
+    // [x, y], each within `range`.
+    Eigen::Vector2d point(const Json& j, const std::string& path, const ValueRange& range) const;
+    // An array of at most `max_items` items.
+    const Json& array(const Json& j, const std::string& path, std::size_t max_items) const;
 
     // What a value looked like, for "got ..." (shortened).
     static std::string describe(const Json& j);

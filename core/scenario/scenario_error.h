@@ -4,15 +4,17 @@
 #include <string>
 #include <utility>
 
+#include "core/common/input_error.h"
+
 namespace needlesteer {
 
 // A scenario file that does not follow docs/scenario-format.md. The message is one line:
 // "<source>: <key path>: <what was expected, and what was found>", e.g.
 // "bad.json: obstacles[2].circle.radius: expected a number >= 0, got -3".
-class ScenarioError : public std::runtime_error {
+class ScenarioError : public InputError {
   public:
     ScenarioError(std::string source, std::string key_path, std::string detail)
-        : std::runtime_error(compose(source, key_path, detail)),
+        : InputError(compose(source, key_path, detail)),
           source_(std::move(source)),
           key_path_(std::move(key_path)),
           detail_(std::move(detail)) {}

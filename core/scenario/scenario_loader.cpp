@@ -1,32 +1,31 @@
 #include "core/scenario/scenario_loader.h"
 
-#include <cerrno>
-#include <cstring>
-#include <fstream>
 #include <limits>
 #include <set>
-#include <sstream>
 
 #include "core/common/angles.h"
+#include "core/common/input_file.h"
 #include "core/geometry/clearance.h"
 #include "core/geometry/polygon.h"
 #include "core/scenario/json_reader.h"
+#include "core/scenario/scenario_limits.h"
 
 namespace needlesteer {
 namespace {
 
 using json_reader::Json;
 using json_reader::Reader;
+namespace limits = scenario_limits;
 
 std::string pointText(const Eigen::Vector2d& p) {
     return Json::array({p.x(), p.y()}).dump();
 }
 
 Polygon readPolygon(const Reader& r, const Json& j, const std::string& path) {
-    r.array(j, path);
+    r.array(j, path, limits::kMaxPolygonVertices);
     Polygon polygon;
     for (std::size_t i = 0; i < j.size(); ++i) {
-        polygon.vertices.push_back(r.point(j[i], Reader::child(path, i)));
+        polygon.vertices.push_back(r.point(j[i], Reader::child(path, i), limits::kCoordinateMm));
     }
     if (const auto problem = simplePolygonProblem(polygon)) {
         r.fail(path,
@@ -52,7 +51,7 @@ Workspace readWorkspace(const Reader& r, const Json& j, const std::string& path)
     }
     double v[4];
     for (std::size_t i = 0; i < 4; ++i) {
-        v[i] = r.number(rect[i], Reader::child(rp, i));
+        v[i] = r.inRange(rect[i], Reader::child(rp, i), limits::kCoordinateMm);
     }
     if (!(v[2] > v[0]) || !(v[3] > v[1])) {
         r.fail(rp, "expected x_max > x_min and y_max > y_min, got " + Reader::describe(rect));
@@ -75,8 +74,8 @@ Obstacle readObstacle(const Reader& r, const Json& j, const std::string& path) {
         const Json& c = j["circle"];
         r.expectObject(c, cp, {"center", "radius"}, {});
         Circle circle;
-        circle.center = r.point(c["center"], Reader::child(cp, "center"));
-        circle.radius = r.atLeast(c["radius"], Reader::child(cp, "radius"), 0.0);
+        circle.center = r.point(c["center"], Reader::child(cp, "center"), limits::kCoordinateMm);
+        circle.radius = r.inRange(c["radius"], Reader::child(cp, "radius"), limits::kRadiusMm);
         o.shape = circle;
     } else {
         o.shape = readPolygon(r, j["polygon"], Reader::child(path, "polygon"));
@@ -104,25 +103,28 @@ void expectInsideWorkspace(const Reader& r, const Workspace& w, const Eigen::Vec
 Configuration readEntry(const Reader& r, const Json& j, const std::string& path) {
     r.expectObject(j, path, {"position", "angle_deg"}, {});
     Configuration q;
-    q.position = r.point(j["position"], Reader::child(path, "position"));
-    q.angle_rad = degToRad(r.number(j["angle_deg"], Reader::child(path, "angle_deg")));
+    q.position = r.point(j["position"], Reader::child(path, "position"), limits::kCoordinateMm);
+    q.angle_rad =
+        degToRad(r.inRange(j["angle_deg"], Reader::child(path, "angle_deg"), limits::kAngleDeg));
     return q;
 }
 
 Target readTarget(const Reader& r, const Json& j, const std::string& path) {
     r.expectObject(j, path, {"position", "radius_mm"}, {});
     Target t;
-    t.position = r.point(j["position"], Reader::child(path, "position"));
-    t.radius_mm = r.greaterThan(j["radius_mm"], Reader::child(path, "radius_mm"), 0.0);
+    t.position = r.point(j["position"], Reader::child(path, "position"), limits::kCoordinateMm);
+    t.radius_mm =
+        r.inRange(j["radius_mm"], Reader::child(path, "radius_mm"), limits::kTargetRadiusMm);
     return t;
 }
 
 NeedleParameters readNeedle(const Reader& r, const Json& j, const std::string& path) {
     r.expectObject(j, path, {"kappa_max_per_mm", "max_depth_mm"}, {});
     NeedleParameters n;
-    n.kappa_max_per_mm =
-        r.greaterThan(j["kappa_max_per_mm"], Reader::child(path, "kappa_max_per_mm"), 0.0);
-    n.max_depth_mm = r.greaterThan(j["max_depth_mm"], Reader::child(path, "max_depth_mm"), 0.0);
+    n.kappa_max_per_mm = r.inRange(j["kappa_max_per_mm"], Reader::child(path, "kappa_max_per_mm"),
+                                   limits::kCurvaturePerMm);
+    n.max_depth_mm =
+        r.inRange(j["max_depth_mm"], Reader::child(path, "max_depth_mm"), limits::kMaxDepthMm);
     return n;
 }
 
@@ -130,15 +132,26 @@ DutyCycleParameters readDutyCycle(const Reader& r, const Json& j, const std::str
     r.expectObject(j, path, {}, {"omega_ref_deg_s", "delta_s_mm", "turns_per_cycle"});
     DutyCycleParameters d;
     if (j.contains("omega_ref_deg_s")) {
-        d.omega_ref_deg_s =
-            r.greaterThan(j["omega_ref_deg_s"], Reader::child(path, "omega_ref_deg_s"), 0.0);
+        d.omega_ref_deg_s = r.inRange(j["omega_ref_deg_s"], Reader::child(path, "omega_ref_deg_s"),
+                                      limits::kOmegaRefDegS);
     }
     if (j.contains("delta_s_mm")) {
-        d.delta_s_mm = r.greaterThan(j["delta_s_mm"], Reader::child(path, "delta_s_mm"), 0.0);
+        d.delta_s_mm =
+            r.inRange(j["delta_s_mm"], Reader::child(path, "delta_s_mm"), limits::kDeltaSMm);
     }
     if (j.contains("turns_per_cycle")) {
-        d.turns_per_cycle = static_cast<int>(
-            r.wholeNumber(j["turns_per_cycle"], Reader::child(path, "turns_per_cycle"), 1, 1000));
+        d.turns_per_cycle = static_cast<int>(r.wholeNumber(j["turns_per_cycle"],
+                                                           Reader::child(path, "turns_per_cycle"),
+                                                           1, limits::kMaxTurnsPerCycle));
+    }
+    // (3): nu = delta_s / T with T = 2 pi n / omega_ref at DC = 1. Each key within its range
+    // can still make an insertion that takes days (or that outruns the arm).
+    const double speed = d.delta_s_mm * d.omega_ref_deg_s / (360.0 * d.turns_per_cycle);
+    if (!limits::kInsertionSpeedMmS.contains(speed)) {
+        r.fail(path,
+               "expected a nominal insertion speed delta_s_mm * omega_ref_deg_s / (360 * "
+               "turns_per_cycle) in " +
+                   toString(limits::kInsertionSpeedMmS) + " mm/s, got " + formatNumber(speed));
     }
     return d;
 }
@@ -151,15 +164,16 @@ PlannerSettings readPlanner(const Reader& r, const Json& j, const std::string& p
         p.seed = r.seed(j["seed"], Reader::child(path, "seed"));
     }
     if (j.contains("time_limit_s")) {
-        p.time_limit_s = r.greaterThan(j["time_limit_s"], Reader::child(path, "time_limit_s"), 0.0);
+        p.time_limit_s =
+            r.inRange(j["time_limit_s"], Reader::child(path, "time_limit_s"), limits::kTimeLimitS);
     }
     if (j.contains("max_iterations")) {
-        p.max_iterations = static_cast<int>(r.wholeNumber(j["max_iterations"],
-                                                          Reader::child(path, "max_iterations"), 1,
-                                                          std::numeric_limits<int>::max()));
+        p.max_iterations = static_cast<int>(r.wholeNumber(
+            j["max_iterations"], Reader::child(path, "max_iterations"), 1, limits::kMaxIterations));
     }
     if (j.contains("goal_bias")) {
-        p.goal_bias = r.between(j["goal_bias"], Reader::child(path, "goal_bias"), 0.0, 1.0);
+        p.goal_bias =
+            r.inRange(j["goal_bias"], Reader::child(path, "goal_bias"), limits::kGoalBias);
     }
     if (j.contains("approach")) {
         const std::string where = Reader::child(path, "approach");
@@ -175,7 +189,8 @@ ScenarioEvent readEvent(const Reader& r, const Json& j, const std::string& path,
                         const Workspace& workspace, std::set<std::string>& ids) {
     r.expectObject(j, path, {"at_depth_mm"}, {"move_target_to", "add_obstacle", "remove_obstacle"});
     ScenarioEvent e;
-    e.at_depth_mm = r.atLeast(j["at_depth_mm"], Reader::child(path, "at_depth_mm"), 0.0);
+    e.at_depth_mm =
+        r.inRange(j["at_depth_mm"], Reader::child(path, "at_depth_mm"), limits::kEventDepthMm);
     if (j.size() != 2) {
         r.fail(path,
                "expected exactly one of \"move_target_to\", \"add_obstacle\", "
@@ -183,7 +198,7 @@ ScenarioEvent readEvent(const Reader& r, const Json& j, const std::string& path,
     }
     if (j.contains("move_target_to")) {
         const std::string mp = Reader::child(path, "move_target_to");
-        const Eigen::Vector2d p = r.point(j["move_target_to"], mp);
+        const Eigen::Vector2d p = r.point(j["move_target_to"], mp, limits::kCoordinateMm);
         expectInsideWorkspace(r, workspace, p, mp, "a target");
         e.action = p;
     } else if (j.contains("add_obstacle")) {
@@ -207,39 +222,43 @@ SimulationTruth readSimulation(const Reader& r, const Json& j, const std::string
     t.kappa_max_true_per_mm = s.needle.kappa_max_per_mm;  // the format's default
     auto key = [&](const char* k) { return Reader::child(path, k); };
     if (j.contains("kappa_max_true_per_mm")) {
-        t.kappa_max_true_per_mm =
-            r.greaterThan(j["kappa_max_true_per_mm"], key("kappa_max_true_per_mm"), 0.0);
+        t.kappa_max_true_per_mm = r.inRange(j["kappa_max_true_per_mm"],
+                                            key("kappa_max_true_per_mm"), limits::kCurvaturePerMm);
     }
     if (j.contains("dc_curvature_exponent")) {
-        t.dc_curvature_exponent =
-            r.greaterThan(j["dc_curvature_exponent"], key("dc_curvature_exponent"), 0.0);
+        t.dc_curvature_exponent = r.inRange(
+            j["dc_curvature_exponent"], key("dc_curvature_exponent"), limits::kCurvatureExponent);
     }
     if (j.contains("initial_angle_error_deg")) {
         t.initial_angle_error_deg =
-            r.number(j["initial_angle_error_deg"], key("initial_angle_error_deg"));
+            r.inRange(j["initial_angle_error_deg"], key("initial_angle_error_deg"),
+                      limits::kInitialAngleErrorDeg);
     }
     if (j.contains("initial_position_error_mm")) {
         t.initial_position_error_mm =
-            r.point(j["initial_position_error_mm"], key("initial_position_error_mm"));
+            r.point(j["initial_position_error_mm"], key("initial_position_error_mm"),
+                    limits::kInitialPositionErrorMm);
     }
     if (j.contains("curvature_noise")) {
-        t.curvature_noise = r.atLeast(j["curvature_noise"], key("curvature_noise"), 0.0);
+        t.curvature_noise =
+            r.inRange(j["curvature_noise"], key("curvature_noise"), limits::kCurvatureNoise);
     }
     if (j.contains("click_noise_mm")) {
-        t.click_noise_mm = r.atLeast(j["click_noise_mm"], key("click_noise_mm"), 0.0);
+        t.click_noise_mm = r.inRange(j["click_noise_mm"], key("click_noise_mm"), limits::kNoiseMm);
     }
     if (j.contains("click_angle_noise_deg")) {
         t.click_angle_noise_deg =
-            r.atLeast(j["click_angle_noise_deg"], key("click_angle_noise_deg"), 0.0);
+            r.inRange(j["click_angle_noise_deg"], key("click_angle_noise_deg"), limits::kNoiseDeg);
     }
     if (j.contains("tracking_noise_mm")) {
-        t.tracking_noise_mm = r.atLeast(j["tracking_noise_mm"], key("tracking_noise_mm"), 0.0);
+        t.tracking_noise_mm =
+            r.inRange(j["tracking_noise_mm"], key("tracking_noise_mm"), limits::kNoiseMm);
     }
     if (j.contains("seed")) {
         t.seed = r.seed(j["seed"], key("seed"));
     }
     if (j.contains("events")) {
-        const Json& events = r.array(j["events"], key("events"));
+        const Json& events = r.array(j["events"], key("events"), limits::kMaxEvents);
         for (std::size_t i = 0; i < events.size(); ++i) {
             t.events.push_back(
                 readEvent(r, events[i], Reader::child(key("events"), i), s.workspace, ids));
@@ -284,13 +303,23 @@ Scenario parseScenario(const std::string& json_text, const std::string& source_n
     }
     Scenario s;
     s.name = r.string(root["name"], "name");
+    if (s.name.size() > limits::kMaxNameLength) {
+        r.fail("name", "expected a name of at most " + std::to_string(limits::kMaxNameLength) +
+                           " characters, got " + std::to_string(s.name.size()));
+    }
+    for (const char c : s.name) {
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+            r.fail("name", "expected printable characters, got a control character (code " +
+                               std::to_string(static_cast<int>(c)) + ")");
+        }
+    }
     if (root.contains("description")) {
         s.description = r.string(root["description"], "description");
     }
     s.workspace = readWorkspace(r, root["workspace"], "workspace");
     std::set<std::string> ids;
     if (root.contains("obstacles")) {
-        const Json& obstacles = r.array(root["obstacles"], "obstacles");
+        const Json& obstacles = r.array(root["obstacles"], "obstacles", limits::kMaxObstacles);
         for (std::size_t i = 0; i < obstacles.size(); ++i) {
             const std::string path = Reader::child("obstacles", i);
             s.obstacles.push_back(readObstacle(r, obstacles[i], path));
@@ -298,7 +327,8 @@ Scenario parseScenario(const std::string& json_text, const std::string& source_n
         }
     }
     if (root.contains("safety_margin_mm")) {
-        s.safety_margin_mm = r.atLeast(root["safety_margin_mm"], "safety_margin_mm", 0.0);
+        s.safety_margin_mm =
+            r.inRange(root["safety_margin_mm"], "safety_margin_mm", limits::kSafetyMarginMm);
     }
     s.entry = readEntry(r, root["entry"], "entry");
     expectInsideWorkspace(r, s.workspace, s.entry.position, "entry.position", "an entry point");
@@ -311,6 +341,14 @@ Scenario parseScenario(const std::string& json_text, const std::string& source_n
                                           s.obstacles[i].id + "\" (obstacles[" + std::to_string(i) +
                                           "])");
         }
+    }
+    // A start within the target leaves nothing to plan or insert.
+    const double entry_to_target = (s.target.position - s.entry.position).norm();
+    if (entry_to_target <= s.target.radius_mm) {
+        r.fail("target.position", "expected a target away from the entry, got " +
+                                      pointText(s.target.position) + ": the entry " +
+                                      pointText(s.entry.position) + " is within its radius_mm " +
+                                      Json(s.target.radius_mm).dump());
     }
     s.needle = readNeedle(r, root["needle"], "needle");
     if (root.contains("duty_cycle")) {
@@ -326,16 +364,13 @@ Scenario parseScenario(const std::string& json_text, const std::string& source_n
 }
 
 Scenario loadScenarioFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw ScenarioError(path, "", std::string("cannot open the file: ") + std::strerror(errno));
+    std::string text;
+    try {
+        text = readInputFile(path, kScenarioFile);
+    } catch (const InputFileError& e) {
+        throw ScenarioError(path, "", e.detail());
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) {
-        throw ScenarioError(path, "", "cannot read the file");
-    }
-    return parseScenario(text.str(), path);
+    return parseScenario(text, path);
 }
 
 }  // namespace needlesteer

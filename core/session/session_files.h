@@ -12,6 +12,16 @@ namespace needlesteer {
 
 inline constexpr const char* kSessionExtension = ".nsession.sqlite";
 
+// Most session files `sessions DIR` lists.
+inline constexpr std::size_t kMaxListedSessions = 100000;
+
+// `name` reduced to [A-Za-z0-9._-] (anything else becomes '-'; NUL, '/' and ".." included),
+// at most 80 characters, "session" when nothing is left: a file name, never a path.
+std::string safeSessionName(const std::string& name);
+
+// dir/<safeSessionName(name)>.nsession.sqlite, always directly inside `dir`.
+std::filesystem::path sessionPathIn(const std::filesystem::path& dir, const std::string& name);
+
 // "20240501-123456-paper-single-arc.nsession.sqlite" for a start at `start` (local time).
 std::string sessionFileName(std::time_t start, const std::string& scenario_name);
 

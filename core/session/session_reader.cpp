@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <set>
 
+#include "core/common/input_file.h"
 #include "core/common/version.h"
 #include "core/session/session_error.h"
 #include "core/session/session_lock.h"
@@ -43,6 +44,17 @@ std::string hex(std::int64_t value) {
     return text;
 }
 
+// Rows whose t_s is a number of seconds within +-kMaxTimeS. The comparison alone leaves out
+// NULL, text and blobs (SQLite orders them after every number) and the infinities, and it
+// keeps the t_s index in use.
+constexpr double kMaxTimeS = 1e9;
+const char* const kValidTime = "t_s BETWEEN -1e9 AND 1e9";
+const char* const kInvalidTime = "(t_s IS NULL OR t_s < -1e9 OR t_s > 1e9)";
+
+double clampedTime(double t_s) {
+    return std::clamp(t_s, -kMaxTimeS, kMaxTimeS);
+}
+
 const char* const kFrameColumns =
     "SELECT id, t_s, frame_index, width, height, encoding FROM frames";
 
@@ -68,6 +80,12 @@ const char* toString(SessionState state) {
 
 SessionReader::SessionReader(const std::filesystem::path& file, bool verify) {
     info_.file = file;
+    // SQLite would block on a FIFO and read a device: only a regular file within the limit.
+    try {
+        checkInputFile(file.string(), kSessionFile);
+    } catch (const InputFileError& e) {
+        throw SessionError(e.what());
+    }
     db_ = std::make_unique<SqliteDatabase>(file.string(), SqliteDatabase::Mode::ReadOnly);
     validate();
     if (verify) {
@@ -124,6 +142,20 @@ void SessionReader::validate() {
         warnings_.push_back(
             "the session has no frames table: the video is unavailable, telemetry and events "
             "can still be reviewed");
+    }
+    // Said, never dropped without a word: rows no time can place are left out of every read.
+    for (const char* table : {"telemetry", "events", "frames"}) {
+        if (std::string(table) == "frames" && !has_frames_) {
+            continue;
+        }
+        const std::int64_t bad = db_->queryInteger(
+            std::string("SELECT count(*) FROM ") + table + " WHERE " + kInvalidTime,
+            std::string("checking the times of ") + table);
+        if (bad > 0) {
+            warnings_.push_back(std::to_string(bad) + " " + table +
+                                " row(s) have a t_s that is not a number of seconds within "
+                                "+-1e9 (NULL, text, a blob or infinite): they are left out");
+        }
     }
 }
 
@@ -193,8 +225,8 @@ void SessionReader::forEachTelemetry(double from_s, double to_s,
                                      const std::function<void(const TelemetrySample&)>& sink) {
     SqliteStatement rows = db_->prepare(
         telemetrySelectSql() + " WHERE t_s >= ? AND t_s <= ? ORDER BY t_s", "reading telemetry");
-    rows.bind(1, from_s);
-    rows.bind(2, to_s);
+    rows.bind(1, clampedTime(from_s));
+    rows.bind(2, clampedTime(to_s));
     while (rows.step()) {
         sink(sampleFromRow(rows));
     }
@@ -221,8 +253,9 @@ void SessionReader::forEachTelemetryColumns(
     if (columns.empty()) {
         return;
     }
-    SqliteStatement rows = db_->prepare("SELECT " + list + " FROM telemetry ORDER BY t_s",
-                                        "reading telemetry columns");
+    SqliteStatement rows =
+        db_->prepare("SELECT " + list + " FROM telemetry WHERE " + kValidTime + " ORDER BY t_s",
+                     "reading telemetry columns");
     std::vector<double> values(columns.size());
     while (rows.step()) {
         for (std::size_t i = 0; i < values.size(); ++i) {
@@ -234,15 +267,16 @@ void SessionReader::forEachTelemetryColumns(
 
 std::optional<TelemetrySample> SessionReader::telemetryAt(double t_s) {
     if (!telemetry_at_) {
-        telemetry_at_ = std::make_unique<SqliteStatement>(
-            db_->prepare(telemetrySelectSql() + " WHERE t_s <= ? ORDER BY t_s DESC LIMIT 1",
-                         "seeking telemetry"));
+        telemetry_at_ = std::make_unique<SqliteStatement>(db_->prepare(
+            telemetrySelectSql() + " WHERE t_s >= -1e9 AND t_s <= ? ORDER BY t_s DESC LIMIT 1",
+            "seeking telemetry"));
         telemetry_first_ = std::make_unique<SqliteStatement>(
-            db_->prepare(telemetrySelectSql() + " ORDER BY t_s LIMIT 1", "seeking telemetry"));
+            db_->prepare(telemetrySelectSql() + " WHERE " + kValidTime + " ORDER BY t_s LIMIT 1",
+                         "seeking telemetry"));
     }
     std::optional<TelemetrySample> sample;
     telemetry_at_->reset();
-    telemetry_at_->bind(1, t_s);
+    telemetry_at_->bind(1, clampedTime(t_s));
     if (telemetry_at_->step()) {
         sample = sampleFromRow(*telemetry_at_);
     }
@@ -262,8 +296,8 @@ std::vector<SessionEvent> SessionReader::events(double from_s, double to_s) {
         "SELECT t_s, kind, payload FROM events WHERE t_s >= ? AND t_s <= ?"
         " ORDER BY t_s, id",
         "reading events");
-    rows.bind(1, from_s);
-    rows.bind(2, to_s);
+    rows.bind(1, clampedTime(from_s));
+    rows.bind(2, clampedTime(to_s));
     std::vector<SessionEvent> out;
     while (rows.step()) {
         out.push_back(SessionEvent{rows.columnDouble(0), eventKindFromName(rows.columnText(1)),
@@ -286,7 +320,8 @@ std::vector<FrameEntry> SessionReader::frameIndex() {
         return entries;
     }
     SqliteStatement rows =
-        db_->prepare(std::string(kFrameColumns) + " ORDER BY t_s, id", "listing frames");
+        db_->prepare(std::string(kFrameColumns) + " WHERE " + kValidTime + " ORDER BY t_s, id",
+                     "listing frames");
     while (rows.step()) {
         entries.push_back(entryFromRow(rows));
     }
@@ -319,15 +354,17 @@ std::optional<EncodedFrame> SessionReader::frameAt(double t_s) {
     }
     if (!frame_at_) {
         frame_at_ = std::make_unique<SqliteStatement>(
-            db_->prepare(std::string(kFrameColumns) + " WHERE t_s <= ? ORDER BY t_s DESC, id DESC"
-                                                      " LIMIT 1",
+            db_->prepare(std::string(kFrameColumns) +
+                             " WHERE t_s >= -1e9 AND t_s <= ? ORDER BY t_s DESC, id DESC"
+                             " LIMIT 1",
                          "seeking a frame"));
         frame_first_ = std::make_unique<SqliteStatement>(db_->prepare(
-            std::string(kFrameColumns) + " ORDER BY t_s, id LIMIT 1", "seeking the first frame"));
+            std::string(kFrameColumns) + " WHERE " + kValidTime + " ORDER BY t_s, id LIMIT 1",
+            "seeking the first frame"));
     }
     std::optional<FrameEntry> entry;
     frame_at_->reset();
-    frame_at_->bind(1, t_s);
+    frame_at_->bind(1, clampedTime(t_s));
     if (frame_at_->step()) {
         entry = entryFromRow(*frame_at_);
     }

@@ -16,8 +16,9 @@ namespace {
 
 // Earliest and latest t_s of one table, through its time index (two index lookups).
 void widenRange(SqliteDatabase& db, const char* table, bool& any, double& start, double& end) {
-    SqliteStatement row = db.prepare(std::string("SELECT min(t_s), max(t_s) FROM ") + table,
-                                     std::string("reading the time range of ") + table);
+    SqliteStatement row = db.prepare(
+        std::string("SELECT min(t_s), max(t_s) FROM ") + table + " WHERE t_s BETWEEN -1e9 AND 1e9",
+        std::string("reading the time range of ") + table);
     if (!row.step() || row.columnIsNull(0)) {
         return;
     }

@@ -52,6 +52,11 @@ std::string utcNowIso8601() {
 
 SessionWriter::SessionWriter(const std::filesystem::path& file, const SessionSetup& setup)
     : file_(file) {
+    // A path cut short at a NUL would name another file than the one checked (the lock's
+    // path would be the session's, and removing the lock would remove the session).
+    if (file_.native().find('\0') != std::string::npos) {
+        throw SessionError("a session file name must not contain a NUL character");
+    }
     createExclusively(file_);
     try {
         lock_ = std::make_unique<SessionWriterLock>(file_);

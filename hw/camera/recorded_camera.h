@@ -14,8 +14,13 @@ namespace needlesteer::camera {
 
 class RecordedCamera final : public CameraSource {
   public:
+    // An hour of frames at 30 Hz: an image directory with more is refused.
+    static constexpr std::size_t kMaxSequenceImages = 108000;
+
     // `fps` dates the frames of an image sequence (frame k at k / fps); a video uses its own
-    // timestamps. Throws CameraError naming the path when it does not exist, holds no image,
+    // timestamps. Throws CameraError naming the path when it does not exist, is neither a
+    // regular file nor a directory, holds no image or too many, is over its size limit
+    // (core/common/input_file.h), has frames over the image limits (core/vision/image_file.h)
     // or cannot be decoded.
     explicit RecordedCamera(const std::string& path, double fps = 30.0);
 

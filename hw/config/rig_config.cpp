@@ -1,12 +1,14 @@
 #include "hw/config/rig_config.h"
 
 #include <cmath>
-#include <fstream>
 #include <set>
 #include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "core/common/input_file.h"
+#include "core/common/strict_json.h"
 
 namespace needlesteer {
 
@@ -72,7 +74,10 @@ class ObjectReader {
         if (j == nullptr) {
             return fallback;
         }
-        if (!j->is_number_integer() || j->get<long long>() < lo || j->get<long long>() > hi) {
+        // Unsigned first: get<long long> of a value above 2^63 would wrap to a negative one.
+        if (!j->is_number_integer() ||
+            (j->is_number_unsigned() && j->get<std::uint64_t>() > static_cast<std::uint64_t>(hi)) ||
+            j->get<long long>() < lo || j->get<long long>() > hi) {
             fail(pathOf(key), "expected a whole number in [" + std::to_string(lo) + ", " +
                                   std::to_string(hi) + "], got " + describe(*j));
         }
@@ -200,34 +205,18 @@ void readRobot(const Json& j, const std::string& source, RobotSettings& s) {
 
 RigConfigError::RigConfigError(const std::string& source, const std::string& key_path,
                                const std::string& detail)
-    : std::runtime_error((source.empty() ? std::string("rig configuration") : source) + ": " +
-                         (key_path.empty() ? std::string() : key_path + ": ") + detail),
+    : InputError((source.empty() ? std::string("rig configuration") : source) + ": " +
+                 (key_path.empty() ? std::string() : key_path + ": ") + detail),
       key_path_(key_path) {}
 
 RigConfig parseRigConfig(const std::string& json_text, const std::string& source_name) {
     Json doc;
-    // nlohmann keeps the last of two equal keys; a configuration with both must be refused.
-    std::vector<std::set<std::string>> keys_per_object;
-    std::string duplicate;
-    const auto watch = [&](int, Json::parse_event_t event, Json& parsed) {
-        if (event == Json::parse_event_t::object_start) {
-            keys_per_object.emplace_back();
-        } else if (event == Json::parse_event_t::object_end && !keys_per_object.empty()) {
-            keys_per_object.pop_back();
-        } else if (event == Json::parse_event_t::key && !keys_per_object.empty() &&
-                   !keys_per_object.back().insert(parsed.get<std::string>()).second &&
-                   duplicate.empty()) {
-            duplicate = parsed.get<std::string>();
-        }
-        return true;
-    };
     try {
-        doc = Json::parse(json_text, watch);
-    } catch (const Json::parse_error& e) {
-        throw RigConfigError(source_name, "", std::string("not valid JSON: ") + e.what());
-    }
-    if (!duplicate.empty()) {
-        throw RigConfigError(source_name, duplicate, "key given twice; keep one");
+        // A duplicate key, which nlohmann would collapse to its last value, or a number no
+        // double holds (1e999) is refused like broken syntax.
+        doc = parseStrictJson(json_text);
+    } catch (const JsonSyntaxError& e) {
+        throw RigConfigError(source_name, e.keyPath(), e.detail());
     }
     RigConfig c;
     ObjectReader r(doc, "", source_name);
@@ -311,13 +300,13 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
 }
 
 RigConfig loadRigConfigFile(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) {
-        throw RigConfigError(path, "", "cannot be read (missing or no permission)");
+    std::string text;
+    try {
+        text = readInputFile(path, kRigConfigFile);
+    } catch (const InputFileError& e) {
+        throw RigConfigError(path, "", e.detail());
     }
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseRigConfig(text.str(), path);
+    return parseRigConfig(text, path);
 }
 
 std::string writeRigConfig(const RigConfig& c) {

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/common/input_error.h"
 #include "core/procedure/procedure_policy.h"
 
 // The rig configuration (`needlesteer.rig/1`, docs/rig-configuration.md): what the console
@@ -98,7 +99,7 @@ struct RigConfig {
 };
 
 // "<source>: <key path>: <what was expected, got what>".
-class RigConfigError : public std::runtime_error {
+class RigConfigError : public InputError {
   public:
     RigConfigError(const std::string& source, const std::string& key_path,
                    const std::string& detail);

@@ -1,8 +1,8 @@
 #include "hw/link/token_file.h"
 
-#include <sys/stat.h>
+#include "core/common/input_file.h"
 
-#include <fstream>
+#include <sys/stat.h>
 
 namespace needlesteer::link {
 
@@ -16,9 +16,15 @@ std::optional<std::string> readTokenFile(const std::string& path, std::string& e
         error = path + ": readable by others; expected owner-only access (chmod 600)";
         return std::nullopt;
     }
-    std::ifstream in(path);
     std::string token;
-    std::getline(in, token);
+    try {
+        // A FIFO or a device with owner-only access would still block or never end.
+        token = readInputFile(path, kTokenFile);
+    } catch (const InputFileError& e) {
+        error = e.what();
+        return std::nullopt;
+    }
+    token = token.substr(0, token.find('\n'));
     const auto first = token.find_first_not_of(" \t\r\n");
     const auto last = token.find_last_not_of(" \t\r\n");
     token = first == std::string::npos ? "" : token.substr(first, last - first + 1);

@@ -218,7 +218,7 @@ TEST(ScenarioLoaderErrors, NegativeRadiusFromAFile) {
         FAIL() << "expected a ScenarioError";
     } catch (const ScenarioError& e) {
         EXPECT_EQ(e.keyPath(), "obstacles[2].circle.radius");
-        EXPECT_EQ(e.detail(), "expected a number >= 0, got -3");
+        EXPECT_EQ(e.detail(), "expected a number in [0, 10000], got -3");
         EXPECT_EQ(e.source(), kFixtures + "bad-negative-radius.json");
     }
 }
@@ -263,11 +263,11 @@ TEST(ScenarioLoaderErrors, DegeneratePolygons) {
 
 TEST(ScenarioLoaderErrors, NegativeOrZeroWhereAPositiveNumberIsNeeded) {
     expectError([](json& d) { d["safety_margin_mm"] = -1; }, "safety_margin_mm",
-                "expected a number >= 0, got -1");
+                "expected a number in [0, 100], got -1");
     expectError([](json& d) { d["needle"]["kappa_max_per_mm"] = 0; }, "needle.kappa_max_per_mm",
-                "expected a number > 0, got 0");
+                "expected a number in (0, 1], got 0");
     expectError([](json& d) { d["target"]["radius_mm"] = -0.5; }, "target.radius_mm",
-                "expected a number > 0");
+                "expected a number in (0, 1000]");
 }
 
 TEST(ScenarioLoaderErrors, OutOfRangeSettings) {
@@ -275,7 +275,7 @@ TEST(ScenarioLoaderErrors, OutOfRangeSettings) {
         [](json& d) {
             d["planner"] = {{"goal_bias", 1.5}};
         },
-        "planner.goal_bias", "between 0 and 1");
+        "planner.goal_bias", "expected a number in [0, 1], got 1.5");
     expectError(
         [](json& d) {
             d["planner"] = {{"approach", "curved"}};
@@ -368,7 +368,7 @@ TEST(ScenarioLoaderErrors, BadEvents) {
         },
         "simulation.events[1].add_obstacle.id", "used by no other obstacle");
     expectError([](json& d) { d["simulation"]["events"][0]["at_depth_mm"] = -1; },
-                "simulation.events[0].at_depth_mm", ">= 0");
+                "simulation.events[0].at_depth_mm", "expected a number in [0, 1000], got -1");
 }
 
 TEST(ScenarioLoaderErrors, RemovalOfAnObstacleAddedLaterIsAnError) {

@@ -58,7 +58,7 @@ TEST(ScenarioWriter, RoundTripsWhatAnOperatorDrew) {
 
 TEST(ScenarioWriter, AnglesRoundTripExactly) {
     Scenario s = loadScenarioFile(kExamples + "paper-single-arc.json");
-    for (const double deg : {0.0, 1e-7, 33.3, 89.99, 90.0, 123.456789, -170.25, 359.5, 721.0}) {
+    for (const double deg : {0.0, 1e-7, 33.3, 89.99, 90.0, 123.456789, -170.25, 359.5, -359.75}) {
         s.entry.angle_rad = degToRad(deg);
         const Scenario back = parseScenario(writeScenario(s), "a.json");
         EXPECT_EQ(back.entry.angle_rad, s.entry.angle_rad) << deg;

@@ -66,7 +66,9 @@ bool contains(const std::string& text, const std::string& part) {
 TEST(SessionRefusal, AMissingFileIsNamed) {
     ScratchDir dir;
     const std::string error = openError(dir / "nowhere.nsession.sqlite");
-    EXPECT_TRUE(contains(error, "nowhere.nsession.sqlite: no such file")) << error;
+    EXPECT_TRUE(
+        contains(error, "nowhere.nsession.sqlite: cannot open the session file: No such file"))
+        << error;
 }
 
 TEST(SessionRefusal, AFileThatIsNotSqliteIsRefused) {
