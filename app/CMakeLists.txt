@@ -3,13 +3,27 @@
 # wiring (console/), and the controller process (controller/).
 set(CMAKE_AUTOMOC ON)
 
-needlesteer_component(needlesteer_app_args args)
+needlesteer_component(needlesteer_app_args args LIBS needlesteer_core_common)
 needlesteer_component(needlesteer_app_console console LIBS
     needlesteer_app_args needlesteer_widgets needlesteer_hw needlesteer_core
     Qt5::Widgets Qt5::Charts Qt5::Concurrent)
-needlesteer_component(needlesteer_app_cli cli LIBS
-    needlesteer_app_args needlesteer_sim needlesteer_widgets_review needlesteer_hw
-    needlesteer_core Qt5::Widgets)
+
+# The commands that run without a display (all but `review`, and the dispatcher that names
+# it): no Qt widgets (the simulation's plot draws with QtGui), so the robustness suite runs
+# them under the sanitizers without building the widgets. needlesteer_app_cli adds `review`
+# and the dispatcher; both libraries share the folder's include root.
+file(GLOB command_sources CONFIGURE_DEPENDS cli/*.cpp)
+list(FILTER command_sources EXCLUDE REGEX "/cli/(review_command|commands)\\.cpp$")
+needlesteer_include_root(needlesteer_app_cli cli)
+add_library(needlesteer_app_commands STATIC ${command_sources})
+target_include_directories(needlesteer_app_commands PUBLIC "${NEEDLESTEER_INCLUDE_ROOT}")
+target_link_libraries(needlesteer_app_commands PUBLIC
+    needlesteer_app_args needlesteer_sim needlesteer_hw needlesteer_core Qt5::Gui)
+needlesteer_warnings(needlesteer_app_commands)
+add_library(needlesteer_app_cli STATIC cli/review_command.cpp cli/commands.cpp)
+target_link_libraries(needlesteer_app_cli PUBLIC
+    needlesteer_app_commands needlesteer_widgets_review Qt5::Widgets)
+needlesteer_warnings(needlesteer_app_cli)
 
 add_library(needlesteer_app INTERFACE)
 target_link_libraries(needlesteer_app INTERFACE needlesteer_app_cli needlesteer_app_console)

@@ -1,4 +1,6 @@
 #include <QApplication>
+#include <cstdlib>
+#include <exception>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -17,8 +19,34 @@
 // `needlesteer [--config FILE] [SCENARIO.json]`. The configuration and the scenario are
 // checked before any window opens, so a bad file is a one-line error (exit 2), not a
 // console that half works.
+namespace {
+
+std::string g_inputs;  // for the last-resort handler below
+
+// Last resort, for an exception no one caught (one escaping a thread, or the event loop): one
+// line naming the inputs and what was thrown, exit status 1, and no core dump.
+[[noreturn]] void internalError() {
+    std::string what = "an unknown exception";
+    if (const std::exception_ptr current = std::current_exception()) {
+        try {
+            std::rethrow_exception(current);
+        } catch (const std::exception& e) {
+            what = e.what();
+        } catch (...) {
+        }
+    }
+    std::cerr << "needlesteer: internal error on " << g_inputs << ": " << what << std::endl;
+    std::_Exit(1);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
+    const bool is_command = !args.empty() && needlesteer::cli::findCommand(args[0]) != nullptr;
+    g_inputs = needlesteer::cli::inputNames(
+        is_command ? std::vector<std::string>(args.begin() + 1, args.end()) : args);
+    std::set_terminate(internalError);
     if (!args.empty()) {
         if (args[0] == "--help" || args[0] == "-h") {
             std::cout << needlesteer::cli::usage();
@@ -29,7 +57,8 @@ int main(int argc, char** argv) {
             return 0;
         }
         if (const auto* command = needlesteer::cli::findCommand(args[0])) {
-            return command->run({args.begin() + 1, args.end()}, std::cout, std::cerr);
+            return needlesteer::cli::runCommand(*command, {args.begin() + 1, args.end()}, std::cout,
+                                                std::cerr);
         }
         if (args[0].rfind("--", 0) != 0 && args[0].find(".json") == std::string::npos) {
             std::cerr << "needlesteer: unknown command '" << args[0]

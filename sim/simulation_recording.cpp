@@ -67,8 +67,8 @@ void SimulationRecording::finish(const std::string& end_reason, double final_err
 std::filesystem::path simulationSessionFile(const std::filesystem::path& dir,
                                             const std::string& scenario_name,
                                             const std::string& feedback, std::uint64_t seed) {
-    return dir /
-           (scenario_name + "-" + feedback + "-seed" + std::to_string(seed) + kSessionExtension);
+    // The scenario's name is input: sanitised, it cannot leave `dir` or end early.
+    return sessionPathIn(dir, scenario_name + "-" + feedback + "-seed" + std::to_string(seed));
 }
 
 }  // namespace needlesteer::sim

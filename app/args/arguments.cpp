@@ -88,6 +88,24 @@ double Arguments::number(const std::string& name, double fallback) const {
     return *n;
 }
 
+double Arguments::number(const std::string& name, double fallback, const ValueRange& range) const {
+    const double v = number(name, fallback);
+    if (has(name) && !range.contains(v)) {
+        throw UsageError("option --" + name + ": " + outOfRange(v, range));
+    }
+    return v;
+}
+
+long Arguments::integer(const std::string& name, long fallback, long min, long max) const {
+    const long v = integer(name, fallback);
+    if (has(name) && (v < min || v > max)) {
+        throw UsageError("option --" + name + ": expected a whole number from " +
+                         std::to_string(min) + " to " + std::to_string(max) + ", got " +
+                         std::to_string(v));
+    }
+    return v;
+}
+
 long Arguments::integer(const std::string& name, long fallback) const {
     const auto v = value(name);
     if (!v) {

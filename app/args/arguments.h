@@ -6,13 +6,16 @@
 #include <string>
 #include <vector>
 
+#include "core/common/input_error.h"
+#include "core/common/value_range.h"
+
 namespace needlesteer::cli {
 
 // A usage error: the message says what was wrong and what was expected. Commands turn it
 // into exit status 2 with the message on stderr.
-class UsageError : public std::runtime_error {
+class UsageError : public InputError {
   public:
-    using std::runtime_error::runtime_error;
+    using InputError::InputError;
 };
 
 // A small declarative parser for `command POSITIONAL... --flag --option VALUE`.
@@ -31,7 +34,11 @@ class Arguments {
 
     // Typed accessors: throw UsageError naming the option and the expected form.
     double number(const std::string& name, double fallback) const;
+    // Within `range` as well (the fallback is not checked): "option --fps: expected a number
+    // in [0.1, 1000], got 1e-300".
+    double number(const std::string& name, double fallback, const ValueRange& range) const;
     long integer(const std::string& name, long fallback) const;
+    long integer(const std::string& name, long fallback, long min, long max) const;
     std::vector<double> numberList(const std::string& name) const;  // "a,b,c"
 
     std::string help() const;  // one line per declared option

@@ -10,6 +10,9 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+#include <set>
+
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -17,6 +20,7 @@
 #include "core/common/angles.h"
 #include "core/vision/calibration_file.h"
 #include "core/vision/chessboard.h"
+#include "core/vision/image_file.h"
 #include "core/vision/plane_calibration.h"
 
 namespace needlesteer::cli {
@@ -26,6 +30,11 @@ int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::o
 namespace {
 
 using Json = nlohmann::ordered_json;
+
+// A chessboard search over a 16-megapixel view takes a few seconds; the views of one
+// calibration are a handful: together they keep a calibration within a minute.
+constexpr std::int64_t kMaxCalibrationImagePixels = 4096LL * 4096LL;
+constexpr std::size_t kMaxCalibrationViews = 50;
 
 Arguments calibrateArguments() {
     Arguments a;
@@ -117,23 +126,46 @@ int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::o
             throw UsageError("expected at least one chessboard image");
         }
         spec = parseBoard(a);
+        using namespace vision::calibration_limits;
         options.board_origin_mm = parsePair(a, "origin", {0.0, 0.0});
+        for (const double v : {options.board_origin_mm.x(), options.board_origin_mm.y()}) {
+            if (!kPlaneCoordinateMm.contains(v)) {
+                throw UsageError("option --origin: " + outOfRange(v, kPlaneCoordinateMm) + " mm");
+            }
+        }
         options.rectified_size_mm = parsePair(a, "size-mm", {0.0, 0.0});
-        if (a.has("size-mm") && !(options.rectified_size_mm.minCoeff() > 0.0)) {
-            throw UsageError("option --size-mm: expected two positive sizes W,H in mm");
+        if (a.has("size-mm")) {
+            for (const double v : {options.rectified_size_mm.x(), options.rectified_size_mm.y()}) {
+                if (!kRectifiedSizeMm.contains(v)) {
+                    throw UsageError("option --size-mm: " + outOfRange(v, kRectifiedSizeMm) +
+                                     " mm");
+                }
+            }
         }
-        options.px_per_mm = a.number("px-per-mm", 0.0);
-        if (a.has("px-per-mm") && !(options.px_per_mm > 0.0 && options.px_per_mm <= 100.0)) {
-            throw UsageError("option --px-per-mm: expected a resolution in (0, 100] px/mm");
+        if (a.has("px-per-mm")) {
+            options.px_per_mm = a.number("px-per-mm", 0.0, kRectifiedPxPerMm);
         }
-        options.max_rms_mm = a.number("max-rms", 0.5);
-        if (!(options.max_rms_mm > 0.0)) {
-            throw UsageError("option --max-rms: expected a positive number of millimetres");
+        options.max_rms_mm = a.number("max-rms", 0.5, aboveZeroUpTo(1000.0));
+        if (a.positional().size() > kMaxCalibrationViews) {
+            throw UsageError("expected at most " + std::to_string(kMaxCalibrationViews) +
+                             " chessboard images, got " + std::to_string(a.positional().size()));
+        }
+        // The same view twice adds nothing but the time to search it again.
+        std::set<std::string> seen;
+        for (const std::string& file : a.positional()) {
+            std::error_code ec;
+            const std::filesystem::path canonical = std::filesystem::weakly_canonical(file, ec);
+            if (!seen.insert(ec ? file : canonical.string()).second) {
+                throw UsageError(file + ": given twice; expected each chessboard image once");
+            }
         }
         for (const std::string& file : a.positional()) {
-            const cv::Mat image = cv::imread(file, cv::IMREAD_GRAYSCALE);
-            if (image.empty()) {
-                throw UsageError(file + ": not a readable image");
+            cv::Mat image;
+            try {
+                image =
+                    vision::loadImageFile(file, cv::IMREAD_GRAYSCALE, kMaxCalibrationImagePixels);
+            } catch (const vision::ImageFileError& e) {
+                throw UsageError(e.what());
             }
             if (!views.empty() && image.size() != image_size) {
                 throw UsageError(

@@ -6,19 +6,7 @@
 
 namespace needlesteer::cli {
 
-// Add a command: declare its function here and add one row to the table below.
-
-int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runSessions(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runReview(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runSoak(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runKinematics(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runPlan(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
-int runIdentifyCurvature(const std::vector<std::string>& args, std::ostream& out,
-                         std::ostream& err);
+// Add a command: declare its function in commands.h and add one row to the table below.
 
 const std::vector<Command>& commands() {
     static const std::vector<Command> table = {

@@ -1,8 +1,11 @@
+#include <filesystem>
 #include <ostream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "app/args/arguments.h"
+#include "core/common/output_path.h"
 #include "core/session/csv_export.h"
 #include "core/session/mcap_export.h"
 #include "core/session/session_error.h"
@@ -47,6 +50,24 @@ int runExport(const std::vector<std::string>& args, std::ostream& out, std::ostr
         }
         if (a.has("frames") && !a.has("csv")) {
             throw UsageError("export: --frames goes with --csv DIR");
+        }
+        // Never write over the session being read (or its -wal, -shm, -lock companions).
+        const std::vector<std::string> inputs = {a.positional()[0]};
+        std::vector<std::pair<std::string, std::string>> outputs;  // option, file
+        if (const auto file = a.value("mcap")) {
+            outputs.emplace_back("--mcap", *file);
+        }
+        if (const auto dir = a.value("csv")) {
+            outputs.emplace_back("--csv", *dir);
+            for (const char* name : {"telemetry.csv", "events.csv", "frames.csv", "session.json"}) {
+                outputs.emplace_back("--csv", (std::filesystem::path(*dir) / name).string());
+            }
+        }
+        for (const auto& [option, file] : outputs) {
+            if (const std::string input = inputOverwrittenBy(file, inputs); !input.empty()) {
+                throw UsageError("export: " + option + " " + file + " would overwrite " + input +
+                                 ", the session being exported; expected an output elsewhere");
+            }
         }
     } catch (const UsageError& e) {
         err << "needlesteer " << e.what() << "\n";

@@ -2,10 +2,8 @@
 // curvature kappa_max from the tip trajectories of pure insertions (section VI-A):
 // one Levenberg-Marquardt arc fit per file, their mean and standard deviation.
 #include <cmath>
-#include <fstream>
 #include <iomanip>
 #include <ostream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -14,6 +12,7 @@
 
 #include "app/args/arguments.h"
 #include "core/vision/curvature_identification.h"
+#include "core/vision/trajectory_file.h"
 
 namespace needlesteer::cli {
 
@@ -30,50 +29,6 @@ Arguments identifyArguments() {
         .option("json", false, "print one JSON object")
         .option("help", false, "show this help");
     return a;
-}
-
-std::string trimmed(const std::string& s) {
-    const auto first = s.find_first_not_of(" \t\r");
-    if (first == std::string::npos) {
-        return {};
-    }
-    return s.substr(first, s.find_last_not_of(" \t\r") - first + 1);
-}
-
-// `x_mm,y_mm` per line; a first line that is not two numbers is a header; blank lines and
-// lines starting with '#' are skipped.
-std::vector<Eigen::Vector2d> readTrajectory(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) {
-        throw UsageError(path + ": cannot open the trajectory file");
-    }
-    std::vector<Eigen::Vector2d> points;
-    std::string line;
-    int number = 0;
-    bool first_content = true;
-    while (std::getline(in, line)) {
-        ++number;
-        line = trimmed(line);
-        if (line.empty() || line[0] == '#') {
-            continue;
-        }
-        const auto comma = line.find(',');
-        const auto x =
-            comma == std::string::npos ? std::nullopt : parseNumber(trimmed(line.substr(0, comma)));
-        const auto y = comma == std::string::npos ? std::nullopt
-                                                  : parseNumber(trimmed(line.substr(comma + 1)));
-        if (!x || !y) {
-            if (first_content) {
-                first_content = false;
-                continue;  // header
-            }
-            throw UsageError(path + ":" + std::to_string(number) +
-                             ": expected two numbers x_mm,y_mm, got '" + line + "'");
-        }
-        first_content = false;
-        points.emplace_back(*x, *y);
-    }
-    return points;
 }
 
 }  // namespace
@@ -107,7 +62,12 @@ int runIdentifyCurvature(const std::vector<std::string>& args, std::ostream& out
             throw UsageError("option --max-rms: expected a positive number of millimetres");
         }
         for (const std::string& file : a.positional()) {
-            std::vector<Eigen::Vector2d> points = readTrajectory(file);
+            std::vector<Eigen::Vector2d> points;
+            try {
+                points = vision::loadTrajectory(file);
+            } catch (const vision::TrajectoryFileError& e) {
+                throw UsageError(e.what());
+            }
             if (static_cast<int>(points.size()) < options.min_points) {
                 throw UsageError(file + ": too few points: " + std::to_string(points.size()) +
                                  " tip positions, at least " + std::to_string(options.min_points) +

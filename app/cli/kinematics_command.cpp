@@ -1,8 +1,6 @@
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <ostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -11,6 +9,7 @@
 #include "app/args/arguments.h"
 #include "core/common/angles.h"
 #include "core/kinematics/insertion_task.h"
+#include "core/kinematics/tool_file.h"
 #include "core/kinematics/viper_s650.h"
 
 // `needlesteer kinematics --joints Q1,...,Q6 [--deg] [--tool FILE] [--json]`: the Viper s650's
@@ -33,56 +32,11 @@ constexpr const char* kUsage =
 
 // Reads the --tool file; throws UsageError naming the file, the key and what was expected.
 DualQuaternion loadTool(const std::string& path) {
-    std::ifstream in(path);
-    if (!in) {
-        throw UsageError("kinematics: --tool " + path + ": cannot be read");
-    }
-    std::stringstream text;
-    text << in.rdbuf();
-    nlohmann::json j;
     try {
-        j = nlohmann::json::parse(text.str());
-    } catch (const nlohmann::json::parse_error& e) {
-        throw UsageError("kinematics: --tool " + path + ": not valid JSON (" + e.what() + ")");
+        return loadToolFile(path);
+    } catch (const ToolFileError& e) {
+        throw UsageError(std::string("kinematics: --tool ") + e.what());
     }
-    if (!j.is_object()) {
-        throw UsageError("kinematics: --tool " + path + ": expected a JSON object");
-    }
-    const auto numbers = [&](const char* key, std::size_t n) {
-        const auto it = j.find(key);
-        std::vector<double> v;
-        if (it == j.end() || !it->is_array() || it->size() != n) {
-            throw UsageError("kinematics: --tool " + path + ": " + key + ": expected an array of " +
-                             std::to_string(n) + " numbers");
-        }
-        for (const auto& x : *it) {
-            if (!x.is_number() || !std::isfinite(x.get<double>())) {
-                throw UsageError("kinematics: --tool " + path + ": " + key +
-                                 ": expected finite numbers");
-            }
-            v.push_back(x.get<double>());
-        }
-        return v;
-    };
-    for (const auto& item : j.items()) {
-        if (item.key() != "translation_mm" && item.key() != "quaternion_wxyz") {
-            throw UsageError("kinematics: --tool " + path + ": unknown key " + item.key() +
-                             "; expected translation_mm and optionally quaternion_wxyz");
-        }
-    }
-    const std::vector<double> t = numbers("translation_mm", 3);
-    Eigen::Quaterniond r = Eigen::Quaterniond::Identity();
-    if (j.contains("quaternion_wxyz")) {
-        const std::vector<double> q = numbers("quaternion_wxyz", 4);
-        r = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-        if (std::abs(r.norm() - 1.0) > 1e-6) {
-            throw UsageError("kinematics: --tool " + path +
-                             ": quaternion_wxyz: expected a unit quaternion (norm " +
-                             std::to_string(r.norm()) + ")");
-        }
-        r.normalize();
-    }
-    return DualQuaternion::fromRotationTranslation(r, Eigen::Vector3d(t[0], t[1], t[2]) * 1e-3);
 }
 
 JointVector parseJoints(const Arguments& a, const SerialManipulator& arm) {

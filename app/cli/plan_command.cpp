@@ -15,10 +15,12 @@
 #include "app/args/arguments.h"
 #include "app/cli/plan_svg.h"
 #include "core/common/angles.h"
+#include "core/common/output_path.h"
 #include "core/planning/arc_rrt_planner.h"
 #include "core/planning/path_validator.h"
 #include "core/planning/reference_selector.h"
 #include "core/scenario/scenario_error.h"
+#include "core/scenario/scenario_limits.h"
 #include "core/scenario/scenario_loader.h"
 
 namespace needlesteer::cli {
@@ -178,8 +180,23 @@ int runPlan(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                 throw UsageError("option --from: expected X,Y,DEG (3 numbers), got " +
                                  std::to_string(q.size()));
             }
+            static const char* const kCoordinateNames[] = {"X", "Y", "DEG"};
+            for (std::size_t i = 0; i < 3; ++i) {
+                const ValueRange range =
+                    i < 2 ? scenario_limits::kCoordinateMm : scenario_limits::kAngleDeg;
+                if (!range.contains(q[i])) {
+                    throw UsageError(std::string("option --from: ") + kCoordinateNames[i] + ": " +
+                                     outOfRange(q[i], range));
+                }
+            }
             problem.start.position = {q[0], q[1]};
             problem.start.angle_rad = degToRad(q[2]);
+            if ((problem.target.position - problem.start.position).norm() <=
+                problem.target.radius_mm) {
+                throw UsageError("option --from: the start is within the target's radius_mm of " +
+                                 formatNumber(problem.target.radius_mm) +
+                                 "; nothing to plan, expected a start outside the target");
+            }
         }
         if (a.has("seed")) {
             const long seed = a.integer("seed", 0);
@@ -195,17 +212,19 @@ int runPlan(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                              std::to_string(runs));
         }
         if (a.has("time-limit")) {
-            const double t = a.number("time-limit", 0.0);
-            if (!(t > 0.0)) {
-                throw UsageError("option --time-limit: expected a number of seconds > 0");
-            }
-            problem.settings.time_limit_s = t;
+            problem.settings.time_limit_s =
+                a.number("time-limit", 0.0, scenario_limits::kTimeLimitS);
         }
         if (const auto approach = a.value("approach");
             approach && !parsePlanApproach(*approach, &problem.settings.approach)) {
             throw UsageError("option --approach: expected straight or arc, got " + *approach);
         }
         if (const auto path = a.value("svg")) {
+            if (const std::string input = inputOverwrittenBy(*path, a.positional());
+                !input.empty()) {
+                throw UsageError("option --svg: " + *path + " would overwrite the scenario " +
+                                 input + "; expected an output elsewhere");
+            }
             svg.open(*path);
             if (!svg) {
                 throw UsageError("option --svg: cannot write " + *path);
@@ -250,6 +269,12 @@ int runPlan(const std::vector<std::string>& args, std::ostream& out, std::ostrea
                                           std::to_string(run.result.iterations) + " iterations"
                                     : std::string("no path (") + toString(run.result.reason) + ")");
             svg << renderPlanSvg(p, run.result.plan.arcs, run.result.tree, caption);
+            svg.close();
+            if (!svg) {
+                err << "needlesteer plan: option --svg: writing " << *a.value("svg")
+                    << " failed (disk full, or not a file?)\n";
+                return 1;
+            }
         }
         run.result.tree.clear();
         results.push_back(std::move(run));

@@ -1,5 +1,7 @@
 #include <QApplication>
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <memory>
 #include <ostream>
@@ -7,6 +9,7 @@
 #include <vector>
 
 #include "app/args/arguments.h"
+#include "core/common/output_path.h"
 #include "core/session/session_error.h"
 #include "core/session/session_replay.h"
 #include "widgets/review/replay_clock.h"
@@ -15,6 +18,58 @@
 // `needlesteer review SESSION`: the review window on a recorded session. The one command
 // that opens a window, so the one that creates a QApplication.
 namespace needlesteer::cli {
+
+namespace {
+
+bool set(const char* name) {
+    const char* value = std::getenv(name);
+    return value != nullptr && *value != '\0';
+}
+
+// Why the window cannot be shown, or empty. Qt aborts the process when its platform finds no
+// display, so this is checked before the QApplication exists: X11 or Wayland needs a display
+// (a local X display its socket), and a platform without one (offscreen, minimal) can only
+// take a screenshot, never show the window.
+std::string missingDisplay(bool screenshot) {
+    const char* platform_env = std::getenv("QT_QPA_PLATFORM");
+    const std::string platform = platform_env != nullptr ? platform_env : "";
+    const bool headless = platform == "offscreen" || platform == "minimal";
+    if (headless) {
+        return screenshot ? std::string()
+                          : "QT_QPA_PLATFORM=" + platform +
+                                " shows no window; expected --screenshot FILE with it, or a "
+                                "display (DISPLAY or WAYLAND_DISPLAY)";
+    }
+    if (platform.empty() || platform.rfind("xcb", 0) == 0) {
+        if (set("WAYLAND_DISPLAY") && platform.empty()) {
+            return {};
+        }
+        if (!set("DISPLAY")) {
+            return "no display: review needs one to show its window (set DISPLAY), or "
+                   "QT_QPA_PLATFORM=offscreen with --screenshot FILE";
+        }
+        // ":0", ":1.0": a local display is a socket the X server listens on.
+        const std::string display = std::getenv("DISPLAY");
+        if (display[0] == ':') {
+            const std::string number = display.substr(1, display.find('.') - 1);
+            const std::string socket = "/tmp/.X11-unix/X" + number;
+            if (::access(socket.c_str(), F_OK) != 0) {
+                return "no X server on DISPLAY=" + display + " (" + socket +
+                       " is missing): review needs a display, or QT_QPA_PLATFORM=offscreen "
+                       "with --screenshot FILE";
+            }
+        }
+        return {};
+    }
+    if (platform.rfind("wayland", 0) == 0 && !set("WAYLAND_DISPLAY")) {
+        return "QT_QPA_PLATFORM=" + platform +
+               " without WAYLAND_DISPLAY: review needs a display, or QT_QPA_PLATFORM=offscreen "
+               "with --screenshot FILE";
+    }
+    return {};
+}
+
+}  // namespace
 
 // Declared in commands.cpp, the table of commands.
 int runReview(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
@@ -43,10 +98,15 @@ int runReview(const std::vector<std::string>& args, std::ostream& out, std::ostr
             throw UsageError("review: expected one SESSION file, got " +
                              std::to_string(a.positional().size()) + " arguments");
         }
-        at = a.number("at", 0.0);
-        speed = a.number("speed", 1.0);
-        if (!(speed > 0.0)) {
-            throw UsageError("review: option --speed: expected a positive number");
+        at = a.number("at", 0.0, closedRange(-1e9, 1e9));
+        speed = a.number("speed", 1.0, ValueRange{0.0, 1000.0, true, false});
+        if (const auto file = a.value("screenshot")) {
+            if (const std::string input = inputOverwrittenBy(*file, a.positional());
+                !input.empty()) {
+                throw UsageError("review: option --screenshot: " + *file +
+                                 " would overwrite the session " + input +
+                                 "; expected an output elsewhere");
+            }
         }
     } catch (const UsageError& e) {
         err << "needlesteer " << e.what() << "\n";
@@ -65,12 +125,9 @@ int runReview(const std::vector<std::string>& args, std::ostream& out, std::ostr
     for (const std::string& warning : replay->warnings()) {
         err << "needlesteer review: warning: " << warning << "\n";
     }
-    const bool has_display =
-        std::getenv("DISPLAY") || std::getenv("WAYLAND_DISPLAY") || std::getenv("QT_QPA_PLATFORM");
-    if (!has_display) {
-        err << "needlesteer review: no display (set DISPLAY, or QT_QPA_PLATFORM=offscreen "
-               "with --screenshot)\n";
-        return 1;
+    if (const std::string missing = missingDisplay(a.has("screenshot")); !missing.empty()) {
+        err << "needlesteer review: " << missing << "\n";
+        return 2;
     }
 
     static int argc = 1;

@@ -19,6 +19,7 @@
 #include "app/args/arguments.h"
 #include "app/cli/parallel_runs.h"
 #include "app/cli/result_plot.h"
+#include "core/common/output_path.h"
 #include "core/scenario/scenario_error.h"
 #include "core/scenario/scenario_loader.h"
 #include "hw/config/rig_config.h"
@@ -131,10 +132,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         if (runs < 1 || runs > 100000) {
             throw UsageError("simulate: --runs expects a whole number from 1 to 100000");
         }
-        jobs = a.integer("jobs", std::max(1U, std::thread::hardware_concurrency()));
-        if (jobs < 1) {
-            throw UsageError("simulate: --jobs expects a whole number >= 1");
-        }
+        jobs = a.integer("jobs", std::max(1U, std::thread::hardware_concurrency()), 1, 256);
         if (const auto dir = a.value("record")) {
             record_dir = *dir;
             std::error_code ec;
@@ -159,6 +157,14 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         options.realtime = a.has("realtime");
         if (a.has("plot")) {
             plot_path = *a.value("plot");
+            std::vector<std::string> inputs = a.positional();
+            if (const auto config = a.value("config")) {
+                inputs.push_back(*config);
+            }
+            if (const std::string input = inputOverwrittenBy(plot_path, inputs); !input.empty()) {
+                throw UsageError("simulate: --plot " + plot_path + " would overwrite the input " +
+                                 input + "; expected an output elsewhere");
+            }
             options.keep_traces = true;
         }
         if (const auto config = a.value("config")) {

@@ -147,8 +147,9 @@ int runSoak(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         max_runs = a.integer("runs", 0);
         seed = a.integer("seed", 1);
         jobs = a.integer("jobs", std::max(1U, std::thread::hardware_concurrency()));
-        if (max_runs < 0 || seed < 0 || jobs < 1) {
-            throw UsageError("soak: --runs and --seed expect whole numbers >= 0, --jobs >= 1");
+        if (max_runs < 0 || seed < 0 || jobs < 1 || jobs > 256) {
+            throw UsageError(
+                "soak: --runs and --seed expect whole numbers >= 0, --jobs one from 1 to 256");
         }
         dir = a.value("record") ? std::filesystem::path(*a.value("record"))
                                 : std::filesystem::temp_directory_path() /

@@ -27,6 +27,12 @@ namespace {
 
 using Json = nlohmann::ordered_json;
 
+constexpr ValueRange kPlaneMm = closedRange(-10000.0, 10000.0);
+constexpr ValueRange kAngleDeg = closedRange(-360.0, 360.0);
+// An hour at 30 frames per second, as for an image directory.
+constexpr std::int64_t kMaxTrackedFrames =
+    static_cast<std::int64_t>(camera::RecordedCamera::kMaxSequenceImages);
+
 Arguments trackArguments() {
     Arguments a;
     a.option("calibration", true, "calibration file (needlesteer.calibration/1) of the camera")
@@ -86,20 +92,23 @@ int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostre
             throw UsageError("option --entry is required as X,Y,DEG (3 numbers), got " +
                              std::to_string(q.size()));
         }
-        entry.position = {q[0], q[1]};
-        entry.angle_rad = degToRad(q[2]);
-        kappa = a.number("kappa",
-                         calibration.curvature ? calibration.curvature->kappa_max_per_mm : 0.0);
-        if (a.has("speed-mm-s")) {
-            speed = a.number("speed-mm-s", 0.0);
-            if (speed < 0.0) {
-                throw UsageError("option --speed-mm-s: expected a speed >= 0");
+        static const char* const kCoordinateNames[] = {"X", "Y", "DEG"};
+        for (std::size_t i = 0; i < 3; ++i) {
+            const ValueRange range = i < 2 ? kPlaneMm : kAngleDeg;
+            if (!range.contains(q[i])) {
+                throw UsageError(std::string("option --entry: ") + kCoordinateNames[i] + ": " +
+                                 outOfRange(q[i], range));
             }
         }
-        const double fps = a.number("fps", 30.0);
-        if (!(fps > 0.0)) {
-            throw UsageError("option --fps: expected a positive frame rate");
+        entry.position = {q[0], q[1]};
+        entry.angle_rad = degToRad(q[2]);
+        kappa =
+            a.number("kappa", calibration.curvature ? calibration.curvature->kappa_max_per_mm : 0.0,
+                     closedRange(-1.0, 1.0));
+        if (a.has("speed-mm-s")) {
+            speed = a.number("speed-mm-s", 0.0, closedRange(0.0, 1000.0));
         }
+        const double fps = a.number("fps", 30.0, closedRange(0.1, 1000.0));
         try {
             source = std::make_unique<camera::RecordedCamera>(a.positional()[0], fps);
         } catch (const camera::CameraError& e) {
@@ -142,6 +151,11 @@ int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostre
     for (camera::GrabResult g = source->grab();; g = source->grab()) {
         if (g.status == camera::GrabStatus::EndOfStream) {
             break;
+        }
+        if (g.status == camera::GrabStatus::Frame && g.frame.index >= kMaxTrackedFrames) {
+            err << "needlesteer track: stopped after " << kMaxTrackedFrames
+                << " frames, the most one run tracks; split the recording\n";
+            return 1;
         }
         if (g.status == camera::GrabStatus::Failed) {
             err << "needlesteer track: " << g.message << "\n";

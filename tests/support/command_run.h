@@ -24,7 +24,7 @@ inline CommandRun runCommand(const std::string& command, const std::vector<std::
     }
     std::ostringstream out, err;
     CommandRun r;
-    r.status = c->run(args, out, err);
+    r.status = cli::runCommand(*c, args, out, err);  // through main()'s error boundary
     r.out = out.str();
     r.err = err.str();
     return r;

@@ -97,7 +97,7 @@ TEST(KinematicsCommand, BadInputIsAUsageError) {
     expectUsageError(kinematics({"--joints", "0,0,0,0,3,0"}), "joint 5");
     expectUsageError(kinematics({}), "--joints");
     expectUsageError(kinematics({"--joints", "0,0,0,0,0,0", "--tool", "/nonexistent/tool.json"}),
-                     "cannot be read");
+                     "cannot open the tool file");
     const std::string bad =
         writeFile("ns_kinematics_bad_tool.json", R"({"translation_mm": [0, 0], "colour": 1})");
     expectUsageError(kinematics({"--joints", "0,0,0,0,0,0", "--tool", bad}), "colour");

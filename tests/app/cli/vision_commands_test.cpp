@@ -122,7 +122,8 @@ TEST(CalibrateCommand, BadInputIsStatusTwoNamingTheFile) {
 
     r = run("calibrate", {text.string(), "--board", "9x6", "--square-mm", "10"});
     EXPECT_EQ(r.status, 2);
-    EXPECT_NE(r.err.find(text.string() + ": not a readable image"), std::string::npos);
+    EXPECT_NE(r.err.find(text.string() + ": not an image the project reads"), std::string::npos)
+        << r.err;
 
     r = run("calibrate", {blank.string(), "--square-mm", "10"});
     EXPECT_EQ(r.status, 2);
