@@ -1,4 +1,6 @@
 #include <csignal>
+#include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -10,6 +12,7 @@
 #include "app/controller/controller_options.h"
 #include "app/controller/event_log.h"
 #include "app/controller/recording_backend.h"
+#include "core/common/input_error.h"
 #include "hw/link/controller_server.h"
 
 // `needlesteer-controller`: the steering control of section V as its own process, on the
@@ -34,11 +37,46 @@ void installSignalHandlers() {
     std::signal(SIGPIPE, SIG_IGN);  // a vanished console is a closed socket, not a crash
 }
 
+// Last resort, for an exception no one caught (one escaping a thread): one line, exit
+// status 1, no core dump.
+[[noreturn]] void internalError() {
+    std::string what = "an unknown exception";
+    if (const std::exception_ptr current = std::current_exception()) {
+        try {
+            std::rethrow_exception(current);
+        } catch (const std::exception& e) {
+            what = e.what();
+        } catch (...) {
+        }
+    }
+    std::cerr << "needlesteer-controller: internal error: " << what << std::endl;
+    std::_Exit(1);
+}
+
+int run(const std::vector<std::string>& args);
+
 }  // namespace
 
+// The error boundary: bad input (an option, a scenario, a token file) exits 2 with one line,
+// anything else 1, never an abort.
 int main(int argc, char** argv) {
-    using namespace needlesteer;
+    std::set_terminate(internalError);
     const std::vector<std::string> args(argv + 1, argv + argc);
+    try {
+        return run(args);
+    } catch (const needlesteer::InputError& e) {
+        std::cerr << "needlesteer-controller: " << e.what() << "\n";
+        return 2;
+    } catch (const std::exception& e) {
+        std::cerr << "needlesteer-controller: internal error: " << e.what() << "\n";
+        return 1;
+    }
+}
+
+namespace {
+
+int run(const std::vector<std::string>& args) {
+    using namespace needlesteer;
     controller::ControllerOptions options;
     try {
         options = controller::parseControllerOptions(args);
@@ -102,3 +140,5 @@ int main(int argc, char** argv) {
               (g_signal == SIGTERM ? "SIGTERM" : "SIGINT"));
     return 0;
 }
+
+}  // namespace

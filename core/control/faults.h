@@ -22,6 +22,7 @@ enum class Fault : std::uint32_t {
     InvalidMeasurement = 1U << 8,  // non-finite joints or a non-positive time step
     TaskError = 1U << 9,           // beta, x, y or depth error above its limit
     LoopOverrun = 1U << 10,        // the control cycle's own work overran its period repeatedly
+    InvalidModel = 1U << 11,       // the model-predicted tip is not finite (never streamed)
 };
 
 constexpr std::uint32_t faultBit(Fault f) {
@@ -55,6 +56,8 @@ inline const char* toString(Fault f) {
             return "insertion task error above limit";
         case Fault::LoopOverrun:
             return "control cycle overrunning its period repeatedly (the computer is too busy)";
+        case Fault::InvalidModel:
+            return "model-predicted tip not finite";
     }
     return "?";
 }
@@ -63,7 +66,7 @@ inline const char* toString(Fault f) {
 inline constexpr Fault kAllFaults[] = {
     Fault::JointLimit,         Fault::JointSpeed, Fault::FollowingError, Fault::LateWakeup,
     Fault::EmergencyStop,      Fault::RobotFault, Fault::SpinIncomplete, Fault::DepthLimit,
-    Fault::InvalidMeasurement, Fault::TaskError,  Fault::LoopOverrun,
+    Fault::InvalidMeasurement, Fault::TaskError,  Fault::LoopOverrun,    Fault::InvalidModel,
 };
 
 // "following error, joint limit": the names of the known bits of `flags`, in kAllFaults'

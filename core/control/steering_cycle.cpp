@@ -23,6 +23,7 @@ void SteeringCycle::reset(const JointVector& measured) {
     insertion_.reset(measured);
     duty_cycle_.reset(measured(5), 1);
     model_tip_.reset(config_.entry, 0.0);
+    last_finite_tip_ = config_.entry;
     command_ = measured;
     hold_ = measured;
     faults_ = 0;
@@ -147,6 +148,18 @@ const TelemetrySample& SteeringCycle::step(const SteeringInputs& in) {
     if (duty_cycle_.state() != DutyCycleState::Stop || fsm.nu_mm_s > 0.0) {
         model_tip_.advanceTo(
             depth_mm_, effectiveCurvature(config_.kappa_max_per_mm, fsm.duty_cycle, fsm.direction));
+    }
+    // A NaN or infinite model tip (a correction no check caught, a curvature overflowing) is
+    // never streamed as if it were a position: the loop stops and says why.
+    const Configuration& tip = model_tip_.tip();
+    if (!tip.position.allFinite() || !std::isfinite(tip.angle_rad)) {
+        latch(faultBit(Fault::InvalidModel), in.measured);
+        fsm.state = duty_cycle_.state();
+        fsm.nu_mm_s = 0.0;
+        fsm.omega_rad_s = 0.0;
+        model_tip_.reset(last_finite_tip_, depth_mm_);
+    } else {
+        last_finite_tip_ = tip;
     }
     fillSample(in, fsm);
     return sample_;

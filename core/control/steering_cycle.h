@@ -87,6 +87,7 @@ class SteeringCycle {
     DutyCycleController duty_cycle_;
     InsertionController insertion_;
     PlanarUnicycle model_tip_;
+    Configuration last_finite_tip_;  // what the telemetry shows once the model is not finite
 
     bool initialised_ = false;
     bool start_requested_ = false;

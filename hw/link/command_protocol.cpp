@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/common/angles.h"
+#include "core/common/value_range.h"
 #include "hw/link/device_names.h"
 
 namespace needlesteer::link {
@@ -29,13 +30,9 @@ bool finiteNumber(const nlohmann::json& j) {
     return j.is_number() && std::isfinite(j.get<double>());
 }
 
+// 150, 0.1, 1e+308: short whatever the magnitude (a refusal quotes what it was sent).
 std::string fmt(double v) {
-    std::string s = std::to_string(v);
-    s.erase(s.find_last_not_of('0') + 1);
-    if (!s.empty() && s.back() == '.') {
-        s.pop_back();
-    }
-    return s;
+    return formatNumber(v);
 }
 
 }  // namespace
@@ -189,15 +186,23 @@ std::optional<DutyCycleSchedule> scheduleFromJson(const nlohmann::json& json,
         seg.from_depth_mm = s["from_mm"].get<double>();
         seg.to_depth_mm = s["to_mm"].get<double>();
         seg.duty_cycle = s["duty_cycle"].get<double>();
+        // Compared as 64-bit integers: get<int>() of 4294967297 would wrap to 1.
         const auto dir = s.find("direction");
-        if (dir == s.end() || !dir->is_number_integer() ||
-            (dir->get<int>() != 1 && dir->get<int>() != -1)) {
-            error = where + ".direction is not +1 or -1";
+        std::int64_t direction = 0;
+        if (dir != s.end() && dir->is_number_unsigned()) {
+            direction = dir->get<std::uint64_t>() == 1 ? 1 : 0;
+        } else if (dir != s.end() && dir->is_number_integer()) {
+            direction = dir->get<std::int64_t>();
+        }
+        if (direction != 1 && direction != -1) {
+            error = where + ".direction is " + (dir == s.end() ? "missing" : dir->dump()) +
+                    "; expected +1 or -1";
             return std::nullopt;
         }
-        seg.direction = dir->get<int>();
-        if (seg.from_depth_mm < 0.0) {
-            error = where + ".from_mm is " + fmt(seg.from_depth_mm) + "; expected >= 0";
+        seg.direction = static_cast<int>(direction);
+        if (seg.from_depth_mm < 0.0 || seg.from_depth_mm > limits.max_depth_mm) {
+            error = where + ".from_mm is " + fmt(seg.from_depth_mm) + "; expected 0.." +
+                    fmt(limits.max_depth_mm);
             return std::nullopt;
         }
         if (seg.to_depth_mm - seg.from_depth_mm < limits.min_segment_mm) {
@@ -278,10 +283,17 @@ std::optional<TipCorrection> tipCorrectionFromJson(const nlohmann::json& json,
             return std::nullopt;
         }
     }
+    // Degrees beyond a turn are a typo, and 1e308 would overflow to infinity in radians.
+    constexpr double kMaxAngleDeg = 360.0;
+    const double angle_deg = json["angle_deg"].get<double>();
+    if (std::abs(angle_deg) > kMaxAngleDeg) {
+        error = "correct_tip.angle_deg is " + fmt(angle_deg) + "; expected -360..360";
+        return std::nullopt;
+    }
     TipCorrection c;
     c.x_mm = json["x_mm"].get<double>();
     c.y_mm = json["y_mm"].get<double>();
-    c.angle_rad = degToRad(json["angle_deg"].get<double>());
+    c.angle_rad = degToRad(angle_deg);
     c.depth_mm = json["depth_mm"].get<double>();
     if (std::abs(c.x_mm) > kPlaneExtentMm || std::abs(c.y_mm) > kPlaneExtentMm) {
         error = "correct_tip at (" + fmt(c.x_mm) + ", " + fmt(c.y_mm) +

@@ -38,11 +38,13 @@ void ControllerServer::poll(int timeout_ms) {
     fds[0] = {listener_.fd(), POLLIN, 0};
     fds[1] = {console_.isOpen() ? console_.fd() : -1, POLLIN, 0};
     ::poll(fds.data(), fds.size(), timeout_ms);
-    if (fds[0].revents & POLLIN) {
-        acceptPending();
-    }
+    // The console first: a console that has just closed frees its place for a newcomer
+    // waiting in the same round (a quick reconnect).
     if (console_.isOpen() && (fds[1].revents & (POLLIN | POLLHUP | POLLERR))) {
         readConsole();
+    }
+    if (fds[0].revents & POLLIN) {
+        acceptPending();
     }
     service_.tick(now());
     flush();
@@ -50,6 +52,19 @@ void ControllerServer::poll(int timeout_ms) {
 
 void ControllerServer::acceptPending() {
     while (auto incoming = listener_.accept()) {
+        if (console_.isOpen()) {
+            readConsole();  // has it gone meanwhile? (its close may trail the newcomer)
+        }
+        if (console_.isOpen() && !service_.authenticated()) {
+            // A connection that has not authenticated holds nothing: it gives way to the
+            // newcomer, so that connections which never authenticate cannot keep the real
+            // console out for their whole auth time-out each.
+            if (sink_) {
+                sink_("the unauthenticated connection of " + console_.peer() +
+                      " gives way to a new one from " + incoming->peer());
+            }
+            dropConsole("gave way to a newer connection before authenticating");
+        }
         if (console_.isOpen()) {
             // One console at a time: the newcomer is told why, then closed.
             StatusBody busy;
@@ -88,14 +103,22 @@ void ControllerServer::readConsole() {
             if (r.kind == ReadResult::Kind::None) {
                 break;
             }
-            if (r.kind == ReadResult::Kind::Message) {
-                service_.onMessage(r.message, now());
-            } else {
-                service_.onRefused(r, now());
-                if (r.kind == ReadResult::Kind::Fatal) {
-                    flush();
-                    return;
+            // The error boundary of the message handling: whatever a message does, the
+            // controller goes on serving (and holds the motion when it cannot tell).
+            try {
+                if (r.kind == ReadResult::Kind::Message) {
+                    service_.onMessage(r.message, now());
+                } else {
+                    service_.onRefused(r, now());
                 }
+            } catch (const std::exception& e) {
+                service_.onInternalError(e.what(), now());
+            } catch (...) {
+                service_.onInternalError("an unknown exception", now());
+            }
+            if (r.kind == ReadResult::Kind::Fatal) {
+                flush();
+                return;
             }
             if (service_.wantsClose()) {
                 flush();

@@ -74,6 +74,7 @@ void ControllerService::onConnected(double now, const std::string& peer) {
     authenticated_ = false;
     close_requested_ = false;
     silent_ = false;
+    heard_ = false;
     peer_ = peer;
     connected_at_ = now;
     last_valid_ = now;
@@ -94,6 +95,21 @@ void ControllerService::onDisconnected(double now, const std::string& why) {
     event("console " + peer_ + " disconnected: " + why);
     if (state_ == ControllerState::Running) {
         hold(ControllerState::LinkLost, "console disconnected (" + why + "); motion held");
+    }
+}
+
+void ControllerService::onInternalError(const std::string& what, double now) {
+    now_ = now;
+    event("internal error handling a message from " + peer_ + ": " + what);
+    if (state_ == ControllerState::Running || state_ == ControllerState::Paused ||
+        state_ == ControllerState::LinkLost) {
+        hold(ControllerState::Stopped, "internal error: " + what + "; motion held");
+    } else {
+        backend_.holdMotion();
+    }
+    if (connected_ && !close_requested_) {
+        refuse(StatusCode::UnknownError, "internal error handling the message: " + what);
+        closeWith("internal error");
     }
 }
 
@@ -118,6 +134,7 @@ void ControllerService::onRefused(const ReadResult& refusal, double now) {
     if (!connected_ || close_requested_) {
         return;
     }
+    heard_ = true;
     const std::string what = (refusal.type.empty() ? std::string("message") : refusal.type) +
                              (refusal.device.empty() ? "" : " '" + refusal.device + "'") + ": " +
                              refusal.reason;
@@ -137,6 +154,7 @@ void ControllerService::onMessage(const DecodedMessage& m, double now) {
     if (!connected_ || close_requested_) {
         return;
     }
+    heard_ = true;
     const auto id = m.kind == MessageKind::String ? commandId(m.device) : std::nullopt;
     if (!authenticated_) {
         std::string error;
@@ -418,7 +436,12 @@ void ControllerService::tick(double now) {
         return;
     }
     if (!authenticated_) {
-        if (now - connected_at_ > config_.auth_timeout_s) {
+        if (!heard_ && now - connected_at_ > config_.first_message_timeout_s) {
+            refuse(StatusCode::AccessDenied, std::string(kAuthFirst) +
+                                                 " (no complete message within " +
+                                                 mm(config_.first_message_timeout_s) + " s)");
+            closeWith("no complete first message in time");
+        } else if (now - connected_at_ > config_.auth_timeout_s) {
             refuse(StatusCode::AccessDenied,
                    std::string(kAuthFirst) + " (none within " + mm(config_.auth_timeout_s) + " s)");
             closeWith("no auth in time");

@@ -26,6 +26,9 @@ struct ControllerServiceConfig {
     double link_timeout_s = kLinkTimeoutS;
     double drop_after_s = 3.0;    // silence after which the connection is closed
     double auth_timeout_s = 2.0;  // time a new connection has to authenticate
+    // Time a new connection has to send its first complete message (the console sends auth
+    // at once): a peer trickling bytes of an incomplete one is closed sooner.
+    double first_message_timeout_s = 0.5;
     double telemetry_rate_hz = 100.0;
     double pose_rate_hz = 25.0;
     double status_period_s = 1.0;
@@ -44,6 +47,9 @@ class ControllerService {
     // A message the reader refused; `fatal` when the stream cannot go on.
     void onRefused(const ReadResult& refusal, double now);
     void onDisconnected(double now, const std::string& why);
+    // The last resort of the message handling: an exception escaped it. Motion is held (the
+    // insertion stopped), the console told and the connection closed; never an abort.
+    void onInternalError(const std::string& what, double now);
     // Liveness, heartbeats, telemetry, the backend's own events. Call every few ms.
     void tick(double now);
     // Holds motion and says SHUT_DOWN to the console (the process is exiting).
@@ -84,6 +90,7 @@ class ControllerService {
     bool authenticated_ = false;
     bool close_requested_ = false;
     bool silent_ = false;
+    bool heard_ = false;  // a complete message (or a refusal) came on this connection
     std::string peer_;
     double now_ = 0.0;
     double connected_at_ = 0.0;

@@ -221,7 +221,8 @@ bool TcpListener::listen(const Endpoint& endpoint, std::string& error) {
         ::close(fd);
         return false;
     }
-    if (::listen(fd, 4) != 0 || !setNonBlocking(fd)) {
+    // A backlog of 4 made quick reconnects time out while other connections queued.
+    if (::listen(fd, SOMAXCONN) != 0 || !setNonBlocking(fd)) {
         error = "cannot listen on " + endpoint.toString() + ": " + std::strerror(errno);
         ::close(fd);
         return false;

@@ -195,5 +195,30 @@ TEST_F(SteeringCycleTest, TipObservationRestartsTheModelTip) {
                 1e-3 * 0.004);
 }
 
+// A tip that is not finite (a correction of 1e308 degrees is infinite in radians) is never
+// streamed as the model tip while the needle moves: the loop faults in that cycle, stops the
+// motion and keeps showing the last finite tip.
+TEST_F(SteeringCycleTest, ANonFiniteModelTipIsAFaultNotATelemetryValue) {
+    cycle_.setSchedule(oneSegment(0.5, 1, 100.0));
+    cycle_.command(SteeringCommand::Start);
+    runFor(1.0);
+    ASSERT_EQ(cycle_.faults(), 0U);
+    const double x_before = cycle_.lastSample().model_tip_x_mm;
+    Configuration bad;
+    bad.position = {41.0, 6.0};
+    bad.angle_rad = degToRad(1e308);  // inf
+    cycle_.observeTip({bad, cycle_.depthMm()});
+    const TelemetrySample& s = step();
+    EXPECT_TRUE(hasFault(s.fault_flags, Fault::InvalidModel)) << faultNames(s.fault_flags);
+    EXPECT_EQ(s.nu_mm_s, 0.0);
+    EXPECT_EQ(s.omega_rad_s, 0.0);
+    EXPECT_TRUE(std::isfinite(s.model_tip_x_mm) && std::isfinite(s.model_tip_y_mm) &&
+                std::isfinite(s.model_tip_angle_rad));
+    EXPECT_NEAR(s.model_tip_x_mm, x_before, 0.1);
+    runFor(0.5);
+    EXPECT_TRUE(std::isfinite(cycle_.lastSample().model_tip_angle_rad));
+    EXPECT_EQ(cycle_.lastSample().nu_mm_s, 0.0);
+}
+
 }  // namespace
 }  // namespace needlesteer

@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <random>
+#include <vector>
 
 #include "hw/link/device_names.h"
 #include "hw/link/message_reader.h"
@@ -178,6 +180,64 @@ TEST(ControllerServer, ASecondConsoleIsRefusedWhileOneIsConnected) {
     EXPECT_EQ(first.linkState(), LinkState::Connected);
     first.disconnect();
     ASSERT_TRUE(waitFor([&] { return second.connect(error); }, 2.0)) << error;
+}
+
+// Connections that never authenticate (a port scanner, a stuck client, an attacker) cannot
+// keep the console out: each gives way to the next connection, and one that has not sent a
+// complete first message is closed after half a second, not after the 2 s auth time-out.
+TEST(ControllerServer, ConnectionsThatNeverAuthenticateCannotKeepTheConsoleOut) {
+    ServerThread server("0123456789abcdef");
+    std::vector<TcpConnection> idle;
+    for (int attempt = 0; attempt < 10; ++attempt) {
+        std::string error;
+        // Two slow connections, one silent, one trickling half a header, just before each try.
+        auto silent = connectTcp(server.endpoint(), 1000, error);
+        ASSERT_TRUE(silent) << error;
+        auto trickle = connectTcp(server.endpoint(), 1000, error);
+        ASSERT_TRUE(trickle) << error;
+        const Bytes half(29, 0x01);
+        ASSERT_TRUE(trickle->sendAll(half.data(), half.size(), 200));
+        idle.push_back(std::move(*silent));
+        idle.push_back(std::move(*trickle));
+        RemoteRigConfig config{server.endpoint(), "0123456789abcdef"};
+        config.connect_timeout_ms = 1000;
+        RemoteRig rig(config);
+        EXPECT_TRUE(rig.connect(error)) << "attempt " << attempt << ": " << error;
+        rig.disconnect();
+    }
+}
+
+TEST(ControllerServer, AnIncompleteFirstMessageIsClosedWithinHalfASecond) {
+    ServerThread server;
+    std::string error;
+    auto raw = connectTcp(server.endpoint(), 1000, error);
+    ASSERT_TRUE(raw) << error;
+    const Bytes part(20, 0x00);
+    ASSERT_TRUE(raw->sendAll(part.data(), part.size(), 200));
+    const auto start = std::chrono::steady_clock::now();
+    bool closed = false;
+    const auto reply = decode(readUntilClosed(*raw, 3.0, closed));
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(closed);
+    EXPECT_LT(seconds, 1.5);
+    ASSERT_FALSE(reply.empty());
+    EXPECT_EQ(reply[0].status.code, static_cast<int>(StatusCode::AccessDenied));
+    EXPECT_NE(reply[0].status.text.find("no complete message within 0.5 s"), std::string::npos)
+        << reply[0].status.text;
+}
+
+// The listen backlog holds a burst of connections: quick reconnects all get through.
+TEST(ControllerServer, QuickReconnectsAllGetThrough) {
+    ServerThread server;
+    for (int i = 0; i < 30; ++i) {
+        RemoteRigConfig config{server.endpoint(), ""};
+        config.connect_timeout_ms = 1000;
+        RemoteRig rig(config);
+        std::string error;
+        ASSERT_TRUE(rig.connect(error)) << "reconnect " << i << ": " << error;
+        rig.disconnect();
+    }
 }
 
 TEST(ControllerServer, AWrongTokenIsRefused) {

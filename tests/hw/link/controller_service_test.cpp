@@ -120,12 +120,19 @@ TEST_F(ControllerServiceTest, WrongTokenIsRefusedAndClosesRightTokenAuthenticate
     EXPECT_EQ(ask("3", R"({"name":"auth","token":"s3cret"})").reason, "already authenticated");
 }
 
-TEST_F(ControllerServiceTest, AuthTimesOutAfterTwoSeconds) {
+// A connection that sends no complete message is closed after half a second (the console
+// sends auth at once), well before the 2 s auth time-out: it cannot hold the controller.
+TEST_F(ControllerServiceTest, ASilentConnectionIsClosedAfterHalfASecond) {
     service.onConnected(t, "127.0.0.1:50000");
-    service.tick(t + 1.9);
+    service.tick(t + 0.45);
     EXPECT_FALSE(service.wantsClose());
-    service.tick(t + 2.1);
+    service.tick(t + 0.55);
     EXPECT_TRUE(service.wantsClose());
+    const auto out = decodeAll(service.takeOutgoing());
+    ASSERT_EQ(out.size(), 1U);
+    EXPECT_EQ(out[0].status.code, static_cast<int>(StatusCode::AccessDenied));
+    EXPECT_NE(out[0].status.text.find("no complete message within 0.5 s"), std::string::npos)
+        << out[0].status.text;
 }
 
 TEST_F(ControllerServiceTest, CommandsInvalidInTheCurrentStateAreRefusedWithAReason) {
@@ -176,8 +183,18 @@ TEST_F(ControllerServiceTest, OutOfRangeSchedulesAreRefusedAndNeverReachTheRig) 
         {R"({"from_mm":0,"to_mm":40,"duty_cycle":1.5,"direction":1})", "duty_cycle is 1.5"},
         {R"({"from_mm":0,"to_mm":400,"duty_cycle":0.5,"direction":1})",
          "beyond the controller's insertion limit of 150 mm"},
-        {R"({"from_mm":0,"to_mm":40,"duty_cycle":0.5,"direction":0})", "direction is not +1"},
-        {R"({"from_mm":-5,"to_mm":40,"duty_cycle":0.5,"direction":1})", "expected >= 0"},
+        {R"({"from_mm":0,"to_mm":40,"duty_cycle":0.5,"direction":0})",
+         "direction is 0; expected +1 or -1"},
+        // 2^32 + 1 and 2^64 - 1 are not +1, whatever an int would make of them.
+        {R"({"from_mm":0,"to_mm":40,"duty_cycle":0.5,"direction":4294967297})",
+         "direction is 4294967297; expected +1 or -1"},
+        {R"({"from_mm":0,"to_mm":40,"duty_cycle":0.5,"direction":18446744073709551615})",
+         "direction is 18446744073709551615; expected +1 or -1"},
+        {R"({"from_mm":0,"to_mm":40,"duty_cycle":0.5,"direction":1.0})",
+         "direction is 1.0; expected +1 or -1"},
+        {R"({"from_mm":-5,"to_mm":40,"duty_cycle":0.5,"direction":1})", "expected 0..150"},
+        {R"({"from_mm":0,"to_mm":1e308,"duty_cycle":0.5,"direction":1})",
+         "beyond the controller's insertion limit"},
         {R"({"from_mm":0,"to_mm":20,"duty_cycle":0.5,"direction":1},)"
          R"({"from_mm":25,"to_mm":40,"duty_cycle":0.5,"direction":1})",
          "must be contiguous"},
@@ -404,6 +421,14 @@ TEST_F(ControllerServiceTest, TipCorrectionsReachTheRigWithinBounds) {
     EXPECT_NE(ask("6", R"({"name":"correct_tip","x_mm":5,"y_mm":0,"angle_deg":0,"depth_mm":900})")
                   .reason.find("expected 0..150"),
               std::string::npos);
+    // 1e308 degrees is finite, but infinite in radians: the model tip would become NaN.
+    EXPECT_NE(ask("7", R"({"name":"correct_tip","x_mm":5,"y_mm":0,"angle_deg":1e308,)"
+                       R"("depth_mm":1})")
+                  .reason.find("angle_deg is 1e+308; expected -360..360"),
+              std::string::npos);
+    EXPECT_FALSE(ask("8", R"({"name":"correct_tip","x_mm":5,"y_mm":0,"angle_deg":NaN,)"
+                          R"("depth_mm":1})")
+                     .ok);
     EXPECT_EQ(backend.corrections.size(), 1U);
 }
 
