@@ -59,6 +59,11 @@ needlesteer_test_folder(app gui needlesteer_app needlesteer_qt_test_main
 needlesteer_test_folder(sim app needlesteer_sim GTest::gtest_main)
 needlesteer_test_folder(app/cli app needlesteer_app GTest::gtest_main)
 
+# The robustness suite (tests/robustness): every reader and command on the classes of bad
+# input, through the commands' error boundary. Label `unit`, so the asan run takes it: it
+# links the display-free commands (needlesteer_app_commands), not the console.
+needlesteer_test_folder(robustness unit needlesteer_app_commands GTest::gtest_main)
+
 # The controller process (app/controller), run as a child process on 127.0.0.1.
 if(TARGET needlesteer-controller)
     needlesteer_test_folder(app_controller unit needlesteer_hw needlesteer_core GTest::gtest_main)
@@ -83,7 +88,7 @@ set_tests_properties(cli/unknown_command PROPERTIES LABELS cli WILL_FAIL TRUE)
 # line on stderr naming the key path; a valid one prints one JSON object per run and a summary;
 # a start inside an obstacle fails (exit 1) with its reason.
 add_test(NAME cli/plan_bad_scenario_exits_2 COMMAND sh -c
-    "\"$0\" plan \"$1\" >plan_bad.out 2>plan_bad.err; s=$?; test $s -eq 2 && test ! -s plan_bad.out && test $(wc -l <plan_bad.err) -eq 1 && grep -q 'obstacles\\[2\\].circle.radius: expected a number >= 0, got -3' plan_bad.err"
+    "\"$0\" plan \"$1\" >plan_bad.out 2>plan_bad.err; s=$?; test $s -eq 2 && test ! -s plan_bad.out && test $(wc -l <plan_bad.err) -eq 1 && grep -q 'obstacles\\[2\\].circle.radius: expected a number in \\[0, 10000\\], got -3' plan_bad.err"
     $<TARGET_FILE:needlesteer> ${CMAKE_CURRENT_SOURCE_DIR}/resources/scenarios/bad-negative-radius.json)
 add_test(NAME cli/plan_json_runs COMMAND needlesteer plan
     ${PROJECT_SOURCE_DIR}/resources/scenarios/obstacle-detour.json --json --runs 3 --seed 5)
@@ -94,6 +99,14 @@ add_test(NAME cli/plan_entry_in_obstacle_exits_1 COMMAND sh -c
     $<TARGET_FILE:needlesteer> ${CMAKE_CURRENT_SOURCE_DIR}/resources/scenarios/entry-in-obstacle.json)
 set_tests_properties(cli/plan_bad_scenario_exits_2 cli/plan_entry_in_obstacle_exits_1
     PROPERTIES LABELS cli)
+
+# `needlesteer review` without a display: says that it needs one (or the offscreen platform
+# with --screenshot) and exits 2, before Qt could abort the process; with the offscreen
+# platform and no --screenshot there would be no window to show: exit 2 as well.
+add_test(NAME cli/review_without_display_exits_2 COMMAND sh -c
+    "rm -rf review_headless && \"$0\" simulate \"$1\" --feedback none --record review_headless >/dev/null && s=$(ls review_headless/*.nsession.sqlite) && env -u DISPLAY -u WAYLAND_DISPLAY -u QT_QPA_PLATFORM \"$0\" review \"$s\" 2>review_headless.err; r=$?; test $r -eq 2 && grep -q 'no display: review needs one' review_headless.err && QT_QPA_PLATFORM=offscreen \"$0\" review \"$s\" 2>review_offscreen.err; r=$?; test $r -eq 2 && grep -q 'shows no window; expected --screenshot' review_offscreen.err && env -u QT_QPA_PLATFORM DISPLAY=:97 \"$0\" review \"$s\" 2>review_nox.err; r=$?; test $r -eq 2 && grep -q 'no X server on DISPLAY=:97' review_nox.err"
+    $<TARGET_FILE:needlesteer> ${PROJECT_SOURCE_DIR}/resources/scenarios/paper-single-arc.json)
+set_tests_properties(cli/review_without_display_exits_2 PROPERTIES LABELS cli TIMEOUT 120)
 
 # `needlesteer soak`: a short soak through the real executable, every example and
 # feedback mode with a random fault each; it exits 1 on any run that moved while held, did not
