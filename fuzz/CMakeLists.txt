@@ -1,5 +1,5 @@
-# fuzz/: libFuzzer targets for the parsers that take untrusted input (issue 9: bad input
-# gets a clear error, never a crash). Built by the `fuzz` preset and run by scripts/fuzz.sh;
+# fuzz/: libFuzzer targets for the readers that take untrusted input (bad input gets a
+# clear error, never a crash). Built by the `fuzz` preset and run by scripts/fuzz.sh;
 # docs/safety.md "Fuzzing" says what each target covers.
 #
 # Each target is compiled and linked with -fsanitize=fuzzer,address,undefined. The component
@@ -31,6 +31,12 @@ needlesteer_fuzz_target(scenario_fuzz      scenario_fuzz.cpp      needlesteer_co
 needlesteer_fuzz_target(calibration_fuzz   calibration_fuzz.cpp   needlesteer_core_vision)
 needlesteer_fuzz_target(link_message_fuzz  link_message_fuzz.cpp  needlesteer_hw_link)
 needlesteer_fuzz_target(session_event_fuzz session_event_fuzz.cpp needlesteer_core_session)
+needlesteer_fuzz_target(tool_file_fuzz     tool_file_fuzz.cpp     needlesteer_core_kinematics)
+needlesteer_fuzz_target(trajectory_fuzz    trajectory_fuzz.cpp    needlesteer_core_vision)
+needlesteer_fuzz_target(image_dir_fuzz     image_dir_fuzz.cpp     needlesteer_hw_camera)
+needlesteer_fuzz_target(rig_config_fuzz    rig_config_fuzz.cpp    needlesteer_hw_config)
 
-add_custom_target(fuzz_targets DEPENDS
-    scenario_fuzz calibration_fuzz link_message_fuzz session_event_fuzz)
+set(NEEDLESTEER_FUZZ_TARGETS
+    scenario_fuzz calibration_fuzz link_message_fuzz session_event_fuzz
+    rig_config_fuzz tool_file_fuzz trajectory_fuzz image_dir_fuzz)
+add_custom_target(fuzz_targets DEPENDS ${NEEDLESTEER_FUZZ_TARGETS})
