@@ -2,26 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <optional>
-#include <set>
-#include <vector>
 
 #include "core/common/strict_json.h"
 #include "core/scenario/scenario_error.h"
 
 namespace needlesteer::json_reader {
-namespace {
-
-std::string formatBound(double v) {
-    Json j = v;
-    if (v == std::floor(v) && std::abs(v) < 1e15) {
-        j = static_cast<long long>(v);
-    }
-    return j.dump();
-}
-
-}  // namespace
 
 Json parseStrict(const std::string& text, const std::string& source) {
     try {
@@ -112,31 +97,6 @@ double Reader::number(const Json& j, const std::string& path) const {
     const double v = j.get<double>();
     if (!std::isfinite(v)) {
         fail(path, "expected a finite number, got " + describe(j));
-    }
-    return v;
-}
-
-double Reader::atLeast(const Json& j, const std::string& path, double min) const {
-    const double v = number(j, path);
-    if (!(v >= min)) {
-        fail(path, "expected a number >= " + formatBound(min) + ", got " + describe(j));
-    }
-    return v;
-}
-
-double Reader::greaterThan(const Json& j, const std::string& path, double min) const {
-    const double v = number(j, path);
-    if (!(v > min)) {
-        fail(path, "expected a number > " + formatBound(min) + ", got " + describe(j));
-    }
-    return v;
-}
-
-double Reader::between(const Json& j, const std::string& path, double lo, double hi) const {
-    const double v = number(j, path);
-    if (!(v >= lo && v <= hi)) {
-        fail(path, "expected a number between " + formatBound(lo) + " and " + formatBound(hi) +
-                       ", got " + describe(j));
     }
     return v;
 }

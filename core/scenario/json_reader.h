@@ -38,9 +38,6 @@ class Reader {
     std::string string(const Json& j, const std::string& path) const;
 
     double number(const Json& j, const std::string& path) const;  // any finite number
-    double atLeast(const Json& j, const std::string& path, double min) const;
-    double greaterThan(const Json& j, const std::string& path, double min) const;
-    double between(const Json& j, const std::string& path, double lo, double hi) const;
     // A finite number within `range`; the refusal names the range and the value.
     double inRange(const Json& j, const std::string& path, const ValueRange& range) const;
     long long wholeNumber(const Json& j, const std::string& path, long long min,
