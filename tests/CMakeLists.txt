@@ -100,6 +100,13 @@ add_test(NAME cli/plan_entry_in_obstacle_exits_1 COMMAND sh -c
 set_tests_properties(cli/plan_bad_scenario_exits_2 cli/plan_entry_in_obstacle_exits_1
     PROPERTIES LABELS cli)
 
+# The console refuses a bad rig configuration or scenario with one line and exit 2, before
+# any window opens: a device as the configuration, an out-of-range scenario.
+add_test(NAME cli/console_bad_files_exit_2 COMMAND sh -c
+    "\"$0\" --config /dev/zero 2>console_bad.err; r=$?; test $r -eq 2 && grep -q '/dev/zero: a character device; expected a regular rig configuration file' console_bad.err && \"$0\" \"$1\" 2>console_bad2.err; r=$?; test $r -eq 2 && grep -q 'obstacles\\[2\\].circle.radius: expected a number in' console_bad2.err"
+    $<TARGET_FILE:needlesteer> ${CMAKE_CURRENT_SOURCE_DIR}/resources/scenarios/bad-negative-radius.json)
+set_tests_properties(cli/console_bad_files_exit_2 PROPERTIES LABELS cli TIMEOUT 60)
+
 # `needlesteer review` without a display: says that it needs one (or the offscreen platform
 # with --screenshot) and exits 2, before Qt could abort the process; with the offscreen
 # platform and no --screenshot there would be no window to show: exit 2 as well.
