@@ -14,11 +14,6 @@
 #include "app/console/screenshot_run.h"
 #include "widgets/common/console_style.h"
 
-// `needlesteer COMMAND ...` runs a command-line command without a display; `--help` and
-// `--version` need no display either; anything else opens the operator console:
-// `needlesteer [--config FILE] [SCENARIO.json]`. The configuration and the scenario are
-// checked before any window opens, so a bad file is a one-line error (exit 2), not a
-// console that half works.
 namespace {
 
 std::string g_inputs;  // for the last-resort handler below
@@ -41,6 +36,11 @@ std::string g_inputs;  // for the last-resort handler below
 
 }  // namespace
 
+// `needlesteer COMMAND ...` runs a command-line command without a display; `--help` and
+// `--version` need no display either; anything else opens the operator console:
+// `needlesteer [--config FILE] [SCENARIO.json]`. The configuration and the scenario are
+// checked before any window opens, so a bad file is a one-line error (exit 2), not a
+// console that half works.
 int main(int argc, char** argv) {
     const std::vector<std::string> args(argv + 1, argv + argc);
     const bool is_command = !args.empty() && needlesteer::cli::findCommand(args[0]) != nullptr;
