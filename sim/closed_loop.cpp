@@ -85,8 +85,13 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, const SimulationOptions& option
       planner_(planning(options), options.planner_latency_s),
       operator_(operatorPolicy(scenario_), options.seed ^ 0x6f70657261746f72ULL),
       injections_(options.injections, options.seed) {
-    rig_owned_ = std::make_unique<LocalRig>(simulatedRigFactory(scenario_, options.rig),
-                                            localRigOptions(options.rig, RigClock::Stepped));
+    RigConfig rig = options.rig;
+    if (!options.rig_duty_cycle_overrides_scenario) {
+        rig.duty_cycle.omega_ref_deg_s = scenario_.duty_cycle.omega_ref_deg_s;
+        rig.duty_cycle.delta_s_mm = scenario_.duty_cycle.delta_s_mm;
+    }
+    rig_owned_ = std::make_unique<LocalRig>(simulatedRigFactory(scenario_, rig),
+                                            localRigOptions(rig, RigClock::Stepped));
     rig_ = rig_owned_.get();
     world_ = &static_cast<SimulatedRig&>(rig_->hardware());
     injections_.update(0.0, 0.0, world_->viper());

@@ -35,6 +35,9 @@ struct SimulationOptions {
     // The rig as configured (`--config`): control rate, duty cycling, gains, limits, the
     // needle holder. The default is the console's default.
     RigConfig rig;
+    // Whether rig.duty_cycle (omega_ref, delta_s) overrides the scenario's, as a rig
+    // configuration does in the console; without a configuration the scenario's hold.
+    bool rig_duty_cycle_overrides_scenario = false;
     // The procedure's policy: the console's, unless an experiment asks otherwise.
     ProcedurePolicy policy;
     double camera_fps = 30.0;

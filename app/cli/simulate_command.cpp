@@ -170,6 +170,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         if (const auto config = a.value("config")) {
             try {
                 options.rig = loadRigConfigFile(*config);
+                options.rig_duty_cycle_overrides_scenario = true;
             } catch (const RigConfigError& e) {
                 throw UsageError(std::string("simulate: --config: ") + e.what());
             }

@@ -38,6 +38,9 @@ class SimulatedBackend : public ControllerBackend {
         : scenario_(std::move(scenario)), feed_(std::make_shared<SimulatedWorldFeed>()), log_(log) {
         RigConfig config;
         config.control_loop.rate_hz = options.rate_hz;
+        // No rig configuration here: the scenario's duty cycling holds.
+        config.duty_cycle.omega_ref_deg_s = scenario_.duty_cycle.omega_ref_deg_s;
+        config.duty_cycle.delta_s_mm = scenario_.duty_cycle.delta_s_mm;
         LocalRigOptions rig_options = localRigOptions(config, RigClock::RealTime);
         rig_options.loop.realtime_priority = options.realtime_priority;
         rig_options.loop.lock_memory = options.lock_memory;
