@@ -4,6 +4,7 @@ find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)                               # libeigen3-dev
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc calib3d imgcodecs videoio) # libopencv-dev
 find_package(nlohmann_json 3.10 REQUIRED)                                 # nlohmann-json3-dev
+find_package(urdfdom REQUIRED NO_MODULE)                                  # liburdfdom-dev
 find_package(SQLite3 REQUIRED)                                            # libsqlite3-dev
 find_package(OpenIGTLink REQUIRED NO_MODULE PATHS /usr/lib/openigtlink)      # libopenigtlink-dev
 if(NOT OpenIGTLink_VERSION_MAJOR EQUAL 1 OR OpenIGTLink_VERSION_MINOR LESS 11)
@@ -35,5 +36,18 @@ if(NEEDLESTEER_BUILD_BENCH)
         # libompl-dev does not install; libompl.so already links its own Boost and ODE.
         list(FILTER OMPL_LIBRARIES INCLUDE REGEX "libompl[^/]*$")
     endif()
+endif()
+if(NEEDLESTEER_BUILD_BENCH OR NEEDLESTEER_BUILD_TESTS)
+    # The independent URDF solver the URDF kinematics are compared with (bench_control and
+    # tests/core/arm): Orocos KDL through ROS's kdl_parser. Skipped, never faked, when absent.
     find_package(orocos_kdl QUIET)                                        # liborocos-kdl-dev
+    find_library(NEEDLESTEER_KDL_PARSER_LIBRARY NAMES kdl_parser)         # libkdl-parser-dev
+    find_path(NEEDLESTEER_KDL_PARSER_INCLUDE_DIR kdl_parser/kdl_parser.hpp)
+    if(orocos_kdl_FOUND AND NEEDLESTEER_KDL_PARSER_LIBRARY AND NEEDLESTEER_KDL_PARSER_INCLUDE_DIR)
+        add_library(needlesteer_kdl_parser INTERFACE)
+        target_include_directories(needlesteer_kdl_parser SYSTEM INTERFACE
+            ${NEEDLESTEER_KDL_PARSER_INCLUDE_DIR} ${orocos_kdl_INCLUDE_DIRS})
+        target_link_libraries(needlesteer_kdl_parser INTERFACE
+            ${NEEDLESTEER_KDL_PARSER_LIBRARY} ${orocos_kdl_LIBRARIES})
+    endif()
 endif()

@@ -8,6 +8,7 @@ needlesteer_component(needlesteer_core_geometry  geometry  LIBS needlesteer_core
 needlesteer_component(needlesteer_core_scenario  scenario  LIBS needlesteer_core_geometry nlohmann_json::nlohmann_json)
 needlesteer_component(needlesteer_core_needle    needle    LIBS needlesteer_core_geometry)
 needlesteer_component(needlesteer_core_kinematics kinematics LIBS needlesteer_core_common)
+needlesteer_component(needlesteer_core_arm       arm       LIBS needlesteer_core_kinematics urdfdom::urdfdom_model)
 # The 1 kHz steering control: kinematics and the needle model, never the planner or the
 # scenario format.
 needlesteer_component(needlesteer_core_control   control   LIBS needlesteer_core_kinematics needlesteer_core_needle)
@@ -17,6 +18,18 @@ needlesteer_component(needlesteer_core_session   session   LIBS needlesteer_core
 # The insertion procedure: the supervisor every host runs (console, simulator).
 needlesteer_component(needlesteer_core_procedure procedure LIBS needlesteer_core_planning needlesteer_core_control needlesteer_core_needle needlesteer_core_session)
 
+# The URDFs needlesteer ships, compiled into the arm component (core/arm/shipped_arms.h).
+foreach(robot viper_s650 ur5e)
+    set(urdf "${PROJECT_SOURCE_DIR}/resources/robots/${robot}.urdf")
+    string(TOUPPER "${robot}" upper)
+    file(READ "${urdf}" NEEDLESTEER_${upper}_URDF)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${urdf}")
+endforeach()
+configure_file(arm/shipped_urdfs.cpp.in
+    "${PROJECT_BINARY_DIR}/generated/core/arm/shipped_urdfs.cpp" @ONLY)
+target_sources(needlesteer_core_arm PRIVATE
+    "${PROJECT_BINARY_DIR}/generated/core/arm/shipped_urdfs.cpp")
+
 target_include_directories(needlesteer_core_vision SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
 target_include_directories(needlesteer_core_session SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
 
@@ -24,5 +37,6 @@ add_library(needlesteer_core INTERFACE)
 target_link_libraries(needlesteer_core INTERFACE
     needlesteer_core_common needlesteer_core_geometry needlesteer_core_scenario
     needlesteer_core_needle needlesteer_core_planning needlesteer_core_kinematics
+    needlesteer_core_arm
     needlesteer_core_control needlesteer_core_vision needlesteer_core_session
     needlesteer_core_procedure)

@@ -28,7 +28,7 @@ SerialManipulator::SerialManipulator(const std::array<DhJoint, kArmJoints>& join
     : joints_(joints) {
     for (std::size_t i = 0; i < joints_.size(); ++i) {
         const DhJoint& j = joints_[i];
-        link_[i] = DualQuaternion::fromTranslation({j.a, 0.0, j.d}) *
+        link_[i] = DualQuaternion::fromTranslation({j.a, j.b, j.d}) *
                    DualQuaternion::fromRotation(
                        Eigen::Quaterniond(Eigen::AngleAxisd(j.alpha, Eigen::Vector3d::UnitX())));
     }

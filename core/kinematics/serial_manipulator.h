@@ -6,7 +6,7 @@
 
 #include "core/kinematics/dual_quaternion.h"
 
-// A six-joint serial arm described by the standard Denavit-Hartenberg convention, with its
+// A six-joint serial arm described by the Denavit-Hartenberg convention, with its
 // forward kinematics as a dual quaternion and its Jacobians -- the model behind section V-B.
 // Metres and radians. Every call is const, allocation-free and safe from several threads.
 namespace needlesteer {
@@ -17,10 +17,14 @@ using JointVector = Eigen::Matrix<double, kArmJoints, 1>;
 using PoseJacobian = Eigen::Matrix<double, 8, kArmJoints>;       // d vec8(x) / d theta
 using GeometricJacobian = Eigen::Matrix<double, 6, kArmJoints>;  // rows vx vy vz wx wy wz
 
-// One standard DH row: A = Rz(theta + theta_offset) Tz(d) Tx(a) Rx(alpha), with its limits.
+// One DH row: A = Rz(theta + theta_offset) T(a, b, d) Rx(alpha), with its limits. With b = 0
+// this is the standard Denavit-Hartenberg row Rz Tz(d) Tx(a) Rx(alpha); b, a translation along
+// the rotated y axis, lets a chain read from a URDF keep each link's own origin instead of the
+// common normal's foot, which runs off to infinity between nearly parallel axes (urdf_arm.h).
 struct DhJoint {
     double a = 0.0;  // m
     double d = 0.0;  // m
+    double b = 0.0;  // m, 0 in a standard DH table
     double alpha = 0.0;
     double theta_offset = 0.0;
     double lower_limit = -3.14159265358979323846;  // rad, of the joint variable theta
@@ -79,7 +83,7 @@ class SerialManipulator {
     ArmKinematics kinematics(const JointVector& q) const;
 
   private:
-    // x A_i = (x Rz(theta_i + offset_i)) C_i with the constant C_i = Tz(d) Tx(a) Rx(alpha).
+    // x A_i = (x Rz(theta_i + offset_i)) C_i with the constant C_i = T(a, b, d) Rx(alpha).
     DualQuaternion timesJoint(const DualQuaternion& x, int i, double theta) const;
 
     std::array<DhJoint, kArmJoints> joints_;
