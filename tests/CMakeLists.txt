@@ -48,7 +48,9 @@ if(TARGET test_core_arm AND TARGET needlesteer_kdl_parser)
     target_compile_definitions(test_core_arm PRIVATE NEEDLESTEER_HAVE_KDL_PARSER=1)
 endif()
 foreach(component rt robot simulated camera link recording config)
-    needlesteer_test_folder(hw/${component} unit needlesteer_hw GTest::gtest_main GTest::gmock)
+    # The hw tests drive the simulated rig with the shipped arms (core/arm) too.
+    needlesteer_test_folder(hw/${component} unit needlesteer_hw needlesteer_core_arm
+        GTest::gtest_main GTest::gmock)
 endforeach()
 foreach(component common view plots calibration review)
     needlesteer_test_folder(widgets/${component} gui needlesteer_widgets needlesteer_qt_test_main)

@@ -19,7 +19,7 @@ namespace needlesteer {
 namespace {
 
 constexpr std::uintmax_t kMaxUrdfBytes = 16U << 20U;  // far above any arm's description
-constexpr double kChainCheckTolerance = 1e-9;        // m and rad
+constexpr double kChainCheckTolerance = 1e-9;         // m and rad
 
 // urdfdom reports why it refuses a document through console_bridge, a process-wide logger:
 // collect its messages while parsing instead of letting them reach standard error.
@@ -154,8 +154,8 @@ UrdfArm loadUrdfArm(const std::string& urdf_text, const std::string& source,
     const auto link = [&](const std::string& name, const char* role) {
         const urdf::LinkConstSharedPtr l = model->getLink(name);
         if (!l) {
-            throw UrdfError(source + ": missing link: the " + std::string(role) + " link '" +
-                            name + "' is not in the URDF (its links: " + linkNames(*model) + ")");
+            throw UrdfError(source + ": missing link: the " + std::string(role) + " link '" + name +
+                            "' is not in the URDF (its links: " + linkNames(*model) + ")");
         }
         return l;
     };
@@ -213,8 +213,8 @@ UrdfArm loadUrdfArm(const std::string& urdf_text, const std::string& source,
                             "joint: make it revolute with <limit lower upper velocity>");
         }
         if (j->type != urdf::Joint::REVOLUTE) {
-            throw UrdfError(source + ": not a serial chain of revolute joints: joint '" +
-                            j->name + "' is " + typeName(j->type));
+            throw UrdfError(source + ": not a serial chain of revolute joints: joint '" + j->name +
+                            "' is " + typeName(j->type));
         }
         if (j->mimic) {
             throw UrdfError(source + ": not a serial 6-DOF chain: joint '" + j->name +
@@ -254,9 +254,9 @@ UrdfArm loadUrdfArm(const std::string& urdf_text, const std::string& source,
         pending = Eigen::Isometry3d::Identity();
     }
     if (revolute.size() != static_cast<std::size_t>(kArmJoints)) {
-        throw UrdfError(source + ": not a serial 6-DOF chain: '" + base_name + "' to '" +
-                        tip_name + "' has " + std::to_string(movable.size()) +
-                        " movable joints" + (movable.empty() ? "" : " (" + names(movable) + ")") +
+        throw UrdfError(source + ": not a serial 6-DOF chain: '" + base_name + "' to '" + tip_name +
+                        "' has " + std::to_string(movable.size()) + " movable joints" +
+                        (movable.empty() ? "" : " (" + names(movable) + ")") +
                         "; expected 6 revolute joints");
     }
     std::array<UrdfJoint, kArmJoints> joints;
@@ -281,19 +281,21 @@ UrdfArm loadUrdfArm(const std::string& urdf_text, const std::string& source,
     const double offset = (tip_pose.translation() - spin.point).cross(spin.direction).norm();
     if (angle > kCoaxialTolerance || offset > kCoaxialTolerance) {
         char text[160];
-        std::snprintf(text, sizeof text, " (%.4g deg between the axes, the origin %.4g mm off "
-                      "the joint's axis)", radToDeg(angle), offset * 1e3);
+        std::snprintf(text, sizeof text,
+                      " (%.4g deg between the axes, the origin %.4g mm off "
+                      "the joint's axis)",
+                      radToDeg(angle), offset * 1e3);
         throw UrdfError(source + ": the last joint '" + joints.back().name +
                         "' is not coaxial with the tool's z axis: it turns about " +
                         vec(spin.direction) + " through " + vec(spin.point, 1e3) +
-                        " mm, the tip link '" + tip_name + "' has its z axis along " +
-                        vec(z_tip) + " at " + vec(tip_pose.translation(), 1e3) + " mm" + text +
+                        " mm, the tip link '" + tip_name + "' has its z axis along " + vec(z_tip) +
+                        " at " + vec(tip_pose.translation(), 1e3) + " mm" + text +
                         "; the needle (the tip's z axis) must lie on the spin joint's axis and "
                         "point along it");
     }
 
-    UrdfArm out{manipulatorFromDh(chainToDh(axes, tip_pose)), model->getName(), base_name,
-                tip_name, {}};
+    UrdfArm out{
+        manipulatorFromDh(chainToDh(axes, tip_pose)), model->getName(), base_name, tip_name, {}};
     for (std::size_t i = 0; i < joints.size(); ++i) {
         out.joint_names[i] = joints[i].name;
     }
@@ -313,8 +315,7 @@ UrdfArm loadUrdfArm(const std::string& urdf_text, const std::string& source,
         const Eigen::Isometry3d expected = urdfProduct(joints, tip_offset, q);
         const Eigen::Isometry3d got = out.arm.fkm(q).toTransform();
         const double dp = (expected.translation() - got.translation()).norm();
-        const double dr =
-            Eigen::AngleAxisd(expected.linear().transpose() * got.linear()).angle();
+        const double dr = Eigen::AngleAxisd(expected.linear().transpose() * got.linear()).angle();
         if (!(dp < kChainCheckTolerance && dr < kChainCheckTolerance)) {
             char text[200];
             std::snprintf(text, sizeof text,

@@ -1,5 +1,6 @@
 #include "hw/simulated/simulated_rig.h"
 
+#include <algorithm>
 #include <sstream>
 #include <stdexcept>
 
@@ -10,9 +11,12 @@
 namespace needlesteer {
 namespace {
 
-SerialManipulator armWithHolder(double tool_length_m) {
+SerialManipulator armOf(const SimulatedRigOptions& options) {
+    if (options.arm) {
+        return *options.arm;
+    }
     SerialManipulator arm = viperS650();
-    arm.setToolFrame(DualQuaternion::fromTranslation({0.0, 0.0, tool_length_m}));
+    arm.setToolFrame(DualQuaternion::fromTranslation({0.0, 0.0, options.tool_length_m}));
     return arm;
 }
 
@@ -20,12 +24,11 @@ JointVector findHome(const SerialManipulator& arm, const SimulatedRigOptions& op
     // The holder straight above the entry point by the needle's free length.
     const Eigen::Vector3d holder =
         options.entry_base_m + Eigen::Vector3d(0.0, 0.0, options.needle_length_m);
-    JointVector seed = verticalPoseSeed(holder);
-    seed(5) = options.home_joint6_rad;
-    const VerticalPoseSolution s = solveVerticalPose(arm, holder, seed);
+    const VerticalPoseSolution s = findVerticalPose(arm, holder, options.home_joint6_rad);
     if (!s.converged) {
         std::ostringstream m;
-        m << "simulated rig: no home pose puts the needle vertical above the entry point ("
+        m << "simulated rig (" << options.arm_name
+          << "): no home pose puts the needle vertical above the entry point ("
           << options.entry_base_m.transpose() << ") m; residual " << s.residual
           << (s.joint_outside_limits >= 0
                   ? ", joint " + std::to_string(s.joint_outside_limits + 1) + " beyond its limits"
@@ -35,8 +38,10 @@ JointVector findHome(const SerialManipulator& arm, const SimulatedRigOptions& op
     return s.q;
 }
 
-SimulatedViperOptions viperAt(SimulatedViperOptions options, const JointVector& home) {
+SimulatedViperOptions viperAt(SimulatedViperOptions options, const JointVector& home,
+                              const std::string& arm_name) {
     options.initial_position = home;
+    options.name = "simulated " + arm_name;
     return options;
 }
 
@@ -51,10 +56,11 @@ TissueOptions tissueFor(const Scenario& scenario, TissueOptions options) {
 
 SimulatedRig::SimulatedRig(const Scenario& scenario, const SimulatedRigOptions& options)
     : scenario_(scenario),
-      arm_(armWithHolder(options.tool_length_m)),
+      name_("simulated rig (" + options.arm_name + ", needle in tissue)"),
+      arm_(armOf(options)),
       plane_(scenario.entry, options.entry_base_m, options.image_x_base),
       home_(findHome(arm_, options)),
-      viper_(arm_, viperAt(options.viper, home_)),
+      viper_(arm_, viperAt(options.viper, home_, options.arm_name)),
       tissue_(scenario, plane_, tissueFor(scenario, options.tissue)) {
     tissue_.reset(trueHolderPose());
     positions_ = viper_.positions();
@@ -66,7 +72,8 @@ Eigen::Isometry3d SimulatedRig::trueHolderPose() const {
 
 SteeringConfig SimulatedRig::steeringConfig() const {
     SteeringConfig c;
-    c.duty_cycle.omega_ref_rad_s = degToRad(scenario_.duty_cycle.omega_ref_deg_s);
+    c.duty_cycle.omega_ref_rad_s =
+        std::min(degToRad(scenario_.duty_cycle.omega_ref_deg_s), 0.9 * arm_.joint(5).max_speed);
     c.duty_cycle.delta_s_mm = scenario_.duty_cycle.delta_s_mm;
     c.duty_cycle.turns_per_cycle = scenario_.duty_cycle.turns_per_cycle;
     c.duty_cycle.joint6_lower_rad = arm_.joint(5).lower_limit;

@@ -1,5 +1,7 @@
 #pragma once
 
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -22,16 +24,24 @@
 // time (faster than real time, deterministic) in tests and in `needlesteer simulate`.
 //
 // Home pose: the needle vertical (pointing down) with its tip on the phantom's entry point,
-// joints 1-5 found by the kinematics (solveVerticalPose), joint 6 at the calibrated bevel
+// joints 1-5 found by the kinematics (findVerticalPose), joint 6 at the calibrated bevel
 // angle -- -90 deg by default, where the Viper's +-360 deg joint 6 can make a full turn either
 // way from both bevel sides.
+//
+// The arm is the built-in Viper s650 unless SimulatedRigOptions::arm names another (a URDF
+// arm, core/arm/shipped_arms.h): its servos then move within that arm's limits and speeds.
 namespace needlesteer {
 
 struct SimulatedRigOptions {
+    // The arm, base frame to needle holder (armWithNeedleHolder in core/arm/shipped_arms.h).
+    // Unset: the built-in Viper s650 DH model with the holder tool_length_m along its
+    // tool-changer z axis. The base frame is the one entry_base_m and image_x_base are in.
+    std::optional<SerialManipulator> arm;
+    std::string arm_name = "Viper s650";            // for name() and messages
     SimulatedViperOptions viper;                    // initial_position is replaced by the home pose
     Eigen::Vector3d entry_base_m{0.45, 0.0, 0.05};  // the entry point in the base frame
     Eigen::Vector3d image_x_base{0.0, 1.0, 0.0};    // see plane_frame.h
-    double tool_length_m = 0.05;                    // tool changer -> needle holder, along z
+    double tool_length_m = 0.05;                    // the Viper's tool changer -> needle holder
     double needle_length_m = 0.20;                  // needle holder -> needle tip
     double home_joint6_rad = -1.5707963267948966;
     TissueOptions tissue;  // dc_window_mm <= 0: the scenario's delta_s_mm
@@ -46,7 +56,9 @@ class SimulatedRig : public RobotHardware {
     const SerialManipulator& arm() const { return arm_; }
     const JointVector& homePose() const { return home_; }
     // The steering configuration the scenario implies (duty-cycle parameters, the identified
-    // kappa_max and entry for the model tip, max depth, joint 6 range).
+    // kappa_max and entry for the model tip, max depth, joint 6 range). The spin speed is the
+    // scenario's omega_ref, capped at 90 % of the arm's joint 6 speed limit (a UR5e's wrist
+    // turns at 180 deg/s, the Viper's at 600): the cycle is then longer, its DC the same.
     SteeringConfig steeringConfig() const;
     const PlaneFrame& planeFrame() const { return plane_; }
 
@@ -58,7 +70,7 @@ class SimulatedRig : public RobotHardware {
     SimulatedViper& viper() { return viper_; }
     const SimulatedViper& viper() const { return viper_; }
 
-    const char* name() const override { return "simulated rig (Viper s650, needle in tissue)"; }
+    const char* name() const override { return name_.c_str(); }
     bool onConfigure() override { return viper_.onConfigure(); }
     bool onActivate() override { return viper_.onActivate(); }
     bool onDeactivate() override { return viper_.onDeactivate(); }
@@ -70,6 +82,7 @@ class SimulatedRig : public RobotHardware {
 
   private:
     Scenario scenario_;
+    std::string name_;
     SerialManipulator arm_;
     PlaneFrame plane_;
     JointVector home_;

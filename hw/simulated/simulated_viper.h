@@ -5,13 +5,15 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <string>
 
 #include "core/kinematics/serial_manipulator.h"
 #include "hw/robot/robot_hardware.h"
 
-// The simulated Viper s650: joint servos with first-order dynamics, speed limits, end stops,
-// encoder quantisation and noise, and an optional command latency, plus fault injection hooks
-// (a stuck joint, an encoder noise burst, a latency spike) for the safety tests. read(t, dt)
+// The simulated arm -- the Viper s650 by default, or whichever SerialManipulator it is given
+// (its limits and speeds bound the servos): joint servos with first-order dynamics, speed limits,
+// end stops, encoder quantisation and noise, and an optional command latency, plus fault injection
+// hooks (a stuck joint, an encoder noise burst, a latency spike) for the safety tests. read(t, dt)
 // advances the servos to time t, so the arm moves only as fast as the caller steps it:
 // simulated time, deterministic for a given seed.
 //
@@ -27,13 +29,14 @@ struct SimulatedViperOptions {
     double encoder_noise_rad = 0.0;        // standard deviation of white encoder noise
     double command_latency_s = 0.0;        // from write() to the servo
     std::uint64_t seed = 1;
+    std::string name = "simulated Viper s650";
 };
 
 class SimulatedViper : public RobotHardware {
   public:
     SimulatedViper(const SerialManipulator& arm, const SimulatedViperOptions& options);
 
-    const char* name() const override { return "simulated Viper s650"; }
+    const char* name() const override { return options_.name.c_str(); }
     bool onConfigure() override;
     bool onActivate() override;
     bool onDeactivate() override;

@@ -61,8 +61,8 @@ Difference largestDifference(const SerialManipulator& a, const SerialManipulator
         const Eigen::Isometry3d ta = ka.pose.toTransform();
         const Eigen::Isometry3d tb = kb.pose.toTransform();
         d.position_m = std::max(d.position_m, (ta.translation() - tb.translation()).norm());
-        d.rotation_rad = std::max(
-            d.rotation_rad, Eigen::AngleAxisd(ta.linear().transpose() * tb.linear()).angle());
+        d.rotation_rad = std::max(d.rotation_rad,
+                                  Eigen::AngleAxisd(ta.linear().transpose() * tb.linear()).angle());
         d.jacobian = std::max(
             d.jacobian, (ka.geometric_jacobian - kb.geometric_jacobian).cwiseAbs().maxCoeff());
     }
@@ -181,9 +181,12 @@ TEST(UrdfArm, Ur5eAtKnownPoses) {
 // every direction, rpy everywhere.
 std::string irregularUrdf() {
     const char* joints[6][3] = {
-        {"0.01 -0.02 0.3", "0.1 -0.05 0.2", "0 0 1"},     {"0.05 0.1 0.2", "1.2 0.3 -0.4", "0 1 0"},
-        {"0.3 0.01 -0.02", "-0.2 0.1 2.9", "0 0 -2"},     {"0.02 0.25 0.01", "0.7 -1.1 0.3", "1 1 0"},
-        {"-0.01 0.03 0.12", "-1.4 0.2 0.05", "0.2 0.1 1"}, {"0.0 0.02 0.08", "0.3 0.4 -0.2", "0 0 1"},
+        {"0.01 -0.02 0.3", "0.1 -0.05 0.2", "0 0 1"},
+        {"0.05 0.1 0.2", "1.2 0.3 -0.4", "0 1 0"},
+        {"0.3 0.01 -0.02", "-0.2 0.1 2.9", "0 0 -2"},
+        {"0.02 0.25 0.01", "0.7 -1.1 0.3", "1 1 0"},
+        {"-0.01 0.03 0.12", "-1.4 0.2 0.05", "0.2 0.1 1"},
+        {"0.0 0.02 0.08", "0.3 0.4 -0.2", "0 0 1"},
     };
     std::ostringstream s;
     s << "<robot name=\"irregular\">\n";
@@ -192,8 +195,8 @@ std::string irregularUrdf() {
     }
     for (int i = 0; i < 6; ++i) {
         s << "  <joint name=\"j" << i + 1 << "\" type=\"revolute\"><parent link=\"l" << i
-          << "\"/><child link=\"l" << i + 1 << "\"/><origin xyz=\"" << joints[i][0]
-          << "\" rpy=\"" << joints[i][1] << "\"/><axis xyz=\"" << joints[i][2]
+          << "\"/><child link=\"l" << i + 1 << "\"/><origin xyz=\"" << joints[i][0] << "\" rpy=\""
+          << joints[i][1] << "\"/><axis xyz=\"" << joints[i][2]
           << "\"/><limit lower=\"-3\" upper=\"3\" velocity=\"2\" effort=\"1\"/></joint>\n";
     }
     // The tip on joint 6's axis (z), 70 mm along it, turned about it.
@@ -206,11 +209,11 @@ TEST(UrdfArm, AnIrregularChainEqualsItsJointByJointProduct) {
     const UrdfArm arm = loadUrdfArm(irregularUrdf(), "irregular.urdf");
     // The reference, evaluated here from the same numbers: origin R(axis, q) per joint.
     const double origins[6][6] = {
-        {0.01, -0.02, 0.3, 0.1, -0.05, 0.2},    {0.05, 0.1, 0.2, 1.2, 0.3, -0.4},
-        {0.3, 0.01, -0.02, -0.2, 0.1, 2.9},     {0.02, 0.25, 0.01, 0.7, -1.1, 0.3},
-        {-0.01, 0.03, 0.12, -1.4, 0.2, 0.05},   {0.0, 0.02, 0.08, 0.3, 0.4, -0.2},
+        {0.01, -0.02, 0.3, 0.1, -0.05, 0.2},  {0.05, 0.1, 0.2, 1.2, 0.3, -0.4},
+        {0.3, 0.01, -0.02, -0.2, 0.1, 2.9},   {0.02, 0.25, 0.01, 0.7, -1.1, 0.3},
+        {-0.01, 0.03, 0.12, -1.4, 0.2, 0.05}, {0.0, 0.02, 0.08, 0.3, 0.4, -0.2},
     };
-    const Eigen::Vector3d axes[6] = {{0, 0, 1}, {0, 1, 0}, {0, 0, -1},
+    const Eigen::Vector3d axes[6] = {{0, 0, 1}, {0, 1, 0},     {0, 0, -1},
                                      {1, 1, 0}, {0.2, 0.1, 1}, {0, 0, 1}};
     std::mt19937_64 rng(3);
     for (int n = 0; n < 200; ++n) {
@@ -279,12 +282,14 @@ TEST(UrdfArm, RefusesASpinJointNotCoaxialWithTheNeedle) {
               std::string::npos)
         << off;
     EXPECT_NE(off.find("4 mm off the joint's axis"), std::string::npos) << off;
-    const std::string tilted = refusal(edited(
-        viperUrdf(), R"(<origin xyz="0 0 0.05" rpy="0 0 0"/>)", R"(<origin xyz="0 0 0.05" rpy="0.1 0 0"/>)"));
+    const std::string tilted =
+        refusal(edited(viperUrdf(), R"(<origin xyz="0 0 0.05" rpy="0 0 0"/>)",
+                       R"(<origin xyz="0 0 0.05" rpy="0.1 0 0"/>)"));
     EXPECT_NE(tilted.find("5.73 deg between the axes"), std::string::npos) << tilted;
     // Pointing against the spin axis is not coaxial either.
-    const std::string reversed = refusal(edited(viperUrdf(), R"(<origin xyz="0 0 0.05" rpy="0 0 0"/>)",
-                                                R"(<origin xyz="0 0 0.05" rpy="3.141592653589793 0 0"/>)"));
+    const std::string reversed =
+        refusal(edited(viperUrdf(), R"(<origin xyz="0 0 0.05" rpy="0 0 0"/>)",
+                       R"(<origin xyz="0 0 0.05" rpy="3.141592653589793 0 0"/>)"));
     EXPECT_NE(reversed.find("180 deg between the axes"), std::string::npos) << reversed;
     // Turned about the needle axis is fine: the bevel's zero is joint 6's.
     EXPECT_EQ(refusal(edited(viperUrdf(), R"(<origin xyz="0 0 0.05" rpy="0 0 0"/>)",
@@ -293,22 +298,26 @@ TEST(UrdfArm, RefusesASpinJointNotCoaxialWithTheNeedle) {
 }
 
 TEST(UrdfArm, RefusesJointsWithoutLimits) {
-    const std::string limit = R"(<limit lower="-3.3161255787892263" upper="3.3161255787892263" velocity="6.544984694978735" effort="0"/>)";
+    const std::string limit =
+        R"(<limit lower="-3.3161255787892263" upper="3.3161255787892263" velocity="6.544984694978735" effort="0"/>)";
     // No <limit> on a revolute joint: urdfdom's own refusal, named as such.
     const std::string none = refusal(edited(viperUrdf(), limit, ""));
     EXPECT_NE(none.find("no limits"), std::string::npos) << none;
     EXPECT_NE(none.find("joint4"), std::string::npos) << none;
     // Continuous.
-    const std::string continuous = refusal(edited(viperUrdf(), R"(<joint name="joint4" type="revolute">)",
-                                                  R"(<joint name="joint4" type="continuous">)"));
+    const std::string continuous =
+        refusal(edited(viperUrdf(), R"(<joint name="joint4" type="revolute">)",
+                       R"(<joint name="joint4" type="continuous">)"));
     EXPECT_NE(continuous.find("no limits: joint 'joint4' is continuous"), std::string::npos)
         << continuous;
     // A <limit> without its range, or without a speed.
-    const std::string no_range = refusal(edited(viperUrdf(), limit, R"(<limit velocity="6.5" effort="0"/>)"));
+    const std::string no_range =
+        refusal(edited(viperUrdf(), limit, R"(<limit velocity="6.5" effort="0"/>)"));
     EXPECT_NE(no_range.find("no limits: joint 'joint4' has the range [0, 0] rad"),
               std::string::npos)
         << no_range;
-    const std::string no_speed = refusal(edited(viperUrdf(), limit, R"(<limit lower="-3" upper="3" velocity="0" effort="0"/>)"));
+    const std::string no_speed = refusal(
+        edited(viperUrdf(), limit, R"(<limit lower="-3" upper="3" velocity="0" effort="0"/>)"));
     EXPECT_NE(no_speed.find("no limits: joint 'joint4' has the speed limit 0 rad/s"),
               std::string::npos)
         << no_speed;
@@ -323,9 +332,11 @@ TEST(UrdfArm, RefusesAMissingLink) {
     const std::string base = refusal(viperUrdf(), {"world", ""});
     EXPECT_NE(base.find("missing link: the base link 'world'"), std::string::npos) << base;
     // A joint naming a link that does not exist: urdfdom's refusal.
-    const std::string joint = refusal(edited(viperUrdf(), "<child link=\"link2\"/>",
-                                             "<child link=\"link2b\"/>"));
-    EXPECT_NE(joint.find("missing link: Failed to build tree: child link [link2b]"), std::string::npos) << joint;
+    const std::string joint =
+        refusal(edited(viperUrdf(), "<child link=\"link2\"/>", "<child link=\"link2b\"/>"));
+    EXPECT_NE(joint.find("missing link: Failed to build tree: child link [link2b]"),
+              std::string::npos)
+        << joint;
 }
 
 TEST(UrdfArm, FilesAreReadOrRefusedWithTheirName) {
@@ -337,8 +348,8 @@ TEST(UrdfArm, FilesAreReadOrRefusedWithTheirName) {
         EXPECT_NE(std::string(e.what()).find("expected a URDF file, got a directory"),
                   std::string::npos);
     }
-    const UrdfArm ur = loadUrdfArmFile(std::string(NEEDLESTEER_SOURCE_DIR) +
-                                       "/resources/robots/ur5e.urdf");
+    const UrdfArm ur =
+        loadUrdfArmFile(std::string(NEEDLESTEER_SOURCE_DIR) + "/resources/robots/ur5e.urdf");
     EXPECT_EQ(ur.tip_link, "needle_holder");
 }
 
@@ -362,8 +373,9 @@ TEST(ShippedArms, EveryChoiceGivesTheArmWithItsNeedleHolder) {
         armWithNeedleHolder(unknown);
         FAIL();
     } catch (const UrdfError& e) {
-        EXPECT_NE(std::string(e.what()).find("arm \"kuka\": unknown; expected one of \"viper_s650\""),
-                  std::string::npos)
+        EXPECT_NE(
+            std::string(e.what()).find("arm \"kuka\": unknown; expected one of \"viper_s650\""),
+            std::string::npos)
             << e.what();
     }
     file.urdf_path.clear();

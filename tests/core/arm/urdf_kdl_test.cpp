@@ -63,9 +63,9 @@ Agreement againstKdl(const std::string& text, const std::string& base, const std
         for (int row = 0; row < 6; ++row) {
             for (int col = 0; col < 6; ++col) {
                 a.jacobian =
-                    std::max(a.jacobian, std::abs(k.geometric_jacobian(row, col) -
-                                                  j(static_cast<unsigned>(row),
-                                                    static_cast<unsigned>(col))));
+                    std::max(a.jacobian,
+                             std::abs(k.geometric_jacobian(row, col) -
+                                      j(static_cast<unsigned>(row), static_cast<unsigned>(col))));
             }
         }
     }
@@ -76,9 +76,10 @@ TEST(UrdfAgainstKdl, TheShippedUrdfsAgreeWithKdlParser) {
     for (const char* name : {"viper_s650_urdf", "ur5e"}) {
         for (const char* tip : {"needle_holder", name[0] == 'u' ? "tool0" : "flange"}) {
             const Agreement a = againstKdl(shippedUrdf(name), "base_link", tip);
-            std::printf("%s to %s against KDL over 2000 configurations: %.2e mm, %.2e rad, "
-                        "geometric Jacobian %.2e\n",
-                        name, tip, a.position_m * 1e3, a.rotation_rad, a.jacobian);
+            std::printf(
+                "%s to %s against KDL over 2000 configurations: %.2e mm, %.2e rad, "
+                "geometric Jacobian %.2e\n",
+                name, tip, a.position_m * 1e3, a.rotation_rad, a.jacobian);
             EXPECT_LT(a.position_m * 1e3, 1e-6) << name << " " << tip;  // mm
             EXPECT_LT(a.rotation_rad, 1e-6) << name << " " << tip;
             EXPECT_LT(a.jacobian, 1e-9) << name << " " << tip;
