@@ -52,6 +52,27 @@ foreach(component rt robot simulated camera link recording config)
     needlesteer_test_folder(hw/${component} unit needlesteer_hw needlesteer_core_arm
         GTest::gtest_main GTest::gmock)
 endforeach()
+# Robot plugins for the loader's tests (tests/hw/robot/plugins/), the simulated arm's plugin,
+# and the plugin template a lab copies (examples/robot-plugin/), all loaded by test_hw_robot.
+foreach(plugin failing_plugin future_abi_plugin not_a_plugin)
+    add_library(test_${plugin} MODULE hw/robot/plugins/${plugin}.cpp)
+    target_link_libraries(test_${plugin} PRIVATE needlesteer_hw_robot)
+    set_target_properties(test_${plugin} PROPERTIES CXX_VISIBILITY_PRESET hidden)
+    needlesteer_warnings(test_${plugin})
+    add_dependencies(test_hw_robot test_${plugin})
+    string(TOUPPER "${plugin}" upper)
+    target_compile_definitions(test_hw_robot PRIVATE
+        NEEDLESTEER_TEST_${upper}="$<TARGET_FILE:test_${plugin}>")
+endforeach()
+add_library(test_robot_plugin_template MODULE
+    ${PROJECT_SOURCE_DIR}/examples/robot-plugin/my_arm_plugin.cpp)
+target_link_libraries(test_robot_plugin_template PRIVATE needlesteer_hw_robot)
+set_target_properties(test_robot_plugin_template PROPERTIES CXX_VISIBILITY_PRESET hidden)
+needlesteer_warnings(test_robot_plugin_template)
+add_dependencies(test_hw_robot test_robot_plugin_template needlesteer_robot_simulated)
+target_compile_definitions(test_hw_robot PRIVATE
+    NEEDLESTEER_TEST_TEMPLATE_PLUGIN="$<TARGET_FILE:test_robot_plugin_template>"
+    NEEDLESTEER_SIMULATED_ARM_PLUGIN="$<TARGET_FILE:needlesteer_robot_simulated>")
 foreach(component common view plots calibration review)
     needlesteer_test_folder(widgets/${component} gui needlesteer_widgets needlesteer_qt_test_main)
 endforeach()
@@ -113,6 +134,13 @@ add_test(NAME cli/soak_short COMMAND needlesteer soak
     --runs 12 --minutes 5 --jobs 2 --seed 100 --record soak_short_sessions)
 set_tests_properties(cli/soak_short PROPERTIES LABELS cli TIMEOUT 600
     PASS_REGULAR_EXPRESSION "\"runs\": 12,[^}]*")
+
+# The robot plugin template builds on its own, as a lab builds it (examples/robot-plugin/).
+add_test(NAME packaging/robot_plugin_template_builds_alone COMMAND sh -c
+    "rm -rf template_build && \"$0\" -S \"$1\" -B template_build -DNEEDLESTEER_SOURCE_DIR=\"$2\" >/dev/null && \"$0\" --build template_build && test -f template_build/libmy_arm_plugin.so"
+    ${CMAKE_COMMAND} ${PROJECT_SOURCE_DIR}/examples/robot-plugin ${PROJECT_SOURCE_DIR})
+set_tests_properties(packaging/robot_plugin_template_builds_alone PROPERTIES LABELS packaging
+    TIMEOUT 300)
 
 # Builds the .deb and checks its control file and file list (tests/packaging/check_deb.sh).
 add_test(NAME packaging/deb

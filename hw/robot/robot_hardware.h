@@ -6,9 +6,10 @@
 
 #include "core/kinematics/serial_manipulator.h"
 
-// The interface a robot backend implements -- the simulated Viper here; a real Adept Viper
-// s650 backend would implement the same over Adept's driver, which is not available in this
-// project (none exists here; see docs/control.md). Modelled on ros2_control's hardware
+// The interface a robot backend implements -- the simulated arm here; a real arm's driver
+// implements the same, built in or as a plugin loaded at run time (robot_plugin.h, whose
+// header states the real-time contract; docs/robots.md). None for a real arm exists in this
+// project: they need the vendors' libraries and the arms. Modelled on ros2_control's hardware
 // components: a lifecycle (init, configure, activate, deactivate, error) driven by the Robot
 // wrapper (robot.h), and read(t, dt) / write(t, dt) taking the time as arguments so a test can
 // step a device deterministically.
@@ -42,6 +43,9 @@ class RobotHardware {
     virtual bool onActivate() = 0;    // accept commands; commands start as "not commanded"
     virtual bool onDeactivate() = 0;  // stop motion and hold
     virtual bool onError() = 0;       // make safe (hold); true if it may be configured again
+    // Why the last lifecycle callback failed, for the operator ("brakes did not release");
+    // empty when it did not fail or the backend cannot say. Owner thread.
+    virtual const char* errorMessage() const noexcept { return ""; }
 
     // Control thread. read() refreshes positions() and faults(); write() sends commands():
     // a NaN entry is "not commanded" and that joint holds where it is.

@@ -16,7 +16,11 @@ SimulatedViper::SimulatedViper(const SerialManipulator& arm, const SimulatedVipe
 
 bool SimulatedViper::onConfigure() {
     holdHere();
-    return arm_.firstJointOutsideLimits(truth_) < 0;
+    const int outside = arm_.firstJointOutsideLimits(truth_);
+    error_ = outside < 0 ? std::string()
+                         : "joint " + std::to_string(outside + 1) + " starts beyond its limits (" +
+                               std::to_string(truth_(outside)) + " rad)";
+    return outside < 0;
 }
 
 bool SimulatedViper::onActivate() {

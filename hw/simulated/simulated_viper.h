@@ -41,6 +41,7 @@ class SimulatedViper : public RobotHardware {
     bool onActivate() override;
     bool onDeactivate() override;
     bool onError() override;
+    const char* errorMessage() const noexcept override { return error_.c_str(); }
     bool read(double t, double dt) override;
     bool write(double t, double dt) override;
     void emergencyStop() noexcept override;
@@ -75,6 +76,7 @@ class SimulatedViper : public RobotHardware {
 
     const SerialManipulator& arm_;
     SimulatedViperOptions options_;
+    std::string error_;
     JointVector truth_;
     JointVector target_;
     double physics_t_ = 0.0;

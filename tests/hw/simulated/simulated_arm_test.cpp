@@ -137,8 +137,9 @@ Insertion insertSingleArc(const SimulatedRigOptions& options) {
         if (sample.t_s < 0.1) {
             continue;
         }
-        out.position_error_max_mm = std::max(
-            out.position_error_max_mm, 1e3 * std::hypot(sample.task_error[1], sample.task_error[2]));
+        out.position_error_max_mm =
+            std::max(out.position_error_max_mm,
+                     1e3 * std::hypot(sample.task_error[1], sample.task_error[2]));
         out.beta_max_deg = std::max(out.beta_max_deg, radToDeg(sample.task_value[0]));
     }
     return out;
@@ -154,12 +155,12 @@ TEST(SimulatedArm, AUr5eInsertionReachesTheTargetLikeTheViper) {
     const Insertion a = insertSingleArc(ur);
     const Insertion b = insertSingleArc(viper);
     const Eigen::Vector2d target = exactScenario().target.position;
-    std::printf("UR5e: tip (%.3f, %.3f) mm, %.3f mm from the target, task errors max %.4f mm "
-                "and %.4f deg\nViper: tip (%.3f, %.3f) mm, %.3f mm from the target, task errors "
-                "max %.4f mm and %.4f deg\n",
-                a.tip.x(), a.tip.y(), (a.tip - target).norm(), a.position_error_max_mm,
-                a.beta_max_deg, b.tip.x(), b.tip.y(), (b.tip - target).norm(),
-                b.position_error_max_mm, b.beta_max_deg);
+    std::printf(
+        "UR5e: tip (%.3f, %.3f) mm, %.3f mm from the target, task errors max %.4f mm "
+        "and %.4f deg\nViper: tip (%.3f, %.3f) mm, %.3f mm from the target, task errors "
+        "max %.4f mm and %.4f deg\n",
+        a.tip.x(), a.tip.y(), (a.tip - target).norm(), a.position_error_max_mm, a.beta_max_deg,
+        b.tip.x(), b.tip.y(), (b.tip - target).norm(), b.position_error_max_mm, b.beta_max_deg);
     ASSERT_EQ(a.faults, 0U) << faultNames(a.faults);
     ASSERT_EQ(b.faults, 0U) << faultNames(b.faults);
     EXPECT_LT((a.tip - target).norm(), 1.0);
