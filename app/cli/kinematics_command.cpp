@@ -9,18 +9,22 @@
 #include <nlohmann/json.hpp>
 
 #include "app/args/arguments.h"
+#include "core/arm/urdf_arm.h"
 #include "core/common/angles.h"
 #include "core/kinematics/insertion_task.h"
 #include "core/kinematics/viper_s650.h"
 
-// `needlesteer kinematics --joints Q1,...,Q6 [--deg] [--tool FILE] [--json]`: the Viper s650's
-// forward kinematics and Jacobians at one configuration, to commission a robot.
+// `needlesteer kinematics --joints Q1,...,Q6 [--deg] [--tool FILE | --urdf FILE [--base LINK]
+// [--tip LINK]] [--json]`: the forward kinematics and Jacobians of the Viper s650, or of the
+// arm a URDF describes, at one configuration, to commission a robot.
 namespace needlesteer::cli {
 
 namespace {
 
 constexpr const char* kUsage =
     "Usage: needlesteer kinematics --joints Q1,...,Q6 [--deg] [--tool FILE] [--json]\n"
+    "       needlesteer kinematics --urdf FILE [--base LINK] [--tip LINK] --joints Q1,...,Q6\n"
+    "                              [--deg] [--json]\n"
     "Forward kinematics of the Adept Viper s650 at one joint configuration (radians unless\n"
     "--deg): the end-effector position (mm) and rotation quaternion in the base frame, beta\n"
     "(the angle between the end-effector and base z axes), the geometric Jacobian (6x6, rows\n"
@@ -29,7 +33,10 @@ constexpr const char* kUsage =
     "the needle-holder frame of --tool FILE, a JSON object\n"
     "  {\"translation_mm\": [x, y, z], \"quaternion_wxyz\": [w, x, y, z]}\n"
     "(the quaternion is optional, default identity) giving the holder in the tool-changer\n"
-    "frame.\n\n";
+    "frame. With --urdf, of the arm that URDF describes: the tip link (--tip; default the\n"
+    "only leaf link) in the base link's frame (--base; default the root link), the chain\n"
+    "between them six revolute joints with limits, the last coaxial with the tip's z axis\n"
+    "(docs/robots.md). Joints are the URDF's, in its order from the base.\n\n";
 
 // Reads the --tool file; throws UsageError naming the file, the key and what was expected.
 DualQuaternion loadTool(const std::string& path) {
@@ -151,10 +158,15 @@ int runKinematics(const std::vector<std::string>& args, std::ostream& out, std::
     a.option("joints", true, "the six joint values Q1,...,Q6 (radians unless --deg)")
         .option("deg", false, "joint values in degrees")
         .option("tool", true, "JSON file of the needle-holder frame in the tool-changer frame")
+        .option("urdf", true, "URDF file of the arm (instead of the built-in Viper s650)")
+        .option("base", true, "with --urdf: the base link (default: the root link)")
+        .option("tip", true, "with --urdf: the tip link (default: the only leaf link)")
         .option("json", false, "one JSON object on one line")
         .option("help", false, "show this help");
     SerialManipulator arm = viperS650();
     JointVector q;
+    std::string frame = "tool_changer";
+    nlohmann::json urdf_info;
     try {
         a.parse(args);
         if (a.has("help")) {
@@ -165,8 +177,32 @@ int runKinematics(const std::vector<std::string>& args, std::ostream& out, std::
             throw UsageError("kinematics: unexpected argument '" + a.positional()[0] +
                              "'; expected only options");
         }
+        if (a.has("urdf")) {
+            if (a.has("tool")) {
+                throw UsageError(
+                    "kinematics: --tool and --urdf: expected one of them; with --urdf the end "
+                    "effector is the tip link (--tip)");
+            }
+            UrdfArmSelection links;
+            links.base_link = a.value("base").value_or("");
+            links.tip_link = a.value("tip").value_or("");
+            try {
+                const UrdfArm loaded = loadUrdfArmFile(*a.value("urdf"), links);
+                arm = loaded.arm;
+                frame = loaded.tip_link;
+                urdf_info = {{"robot", loaded.robot_name},
+                             {"base_link", loaded.base_link},
+                             {"tip_link", loaded.tip_link},
+                             {"joints", loaded.joint_names}};
+            } catch (const UrdfError& e) {
+                throw UsageError(std::string("kinematics: --urdf ") + e.what());
+            }
+        } else if (a.has("base") || a.has("tip")) {
+            throw UsageError("kinematics: --base and --tip: expected them with --urdf FILE");
+        }
         if (const auto tool = a.value("tool")) {
             arm.setToolFrame(loadTool(*tool));
+            frame = "needle_holder";
         }
         q = parseJoints(a, arm);
     } catch (const UsageError& e) {
@@ -182,7 +218,6 @@ int runKinematics(const std::vector<std::string>& args, std::ostream& out, std::
     const Eigen::Vector3d p = 1e3 * k.position;
     const Eigen::Matrix<double, 4, 5> task = insertionTaskJacobian(k);
     const double beta_deg = radToDeg(k.beta);
-    const char* frame = a.has("tool") ? "needle_holder" : "tool_changer";
 
     if (a.has("json")) {
         nlohmann::json j = {
@@ -195,6 +230,9 @@ int runKinematics(const std::vector<std::string>& args, std::ostream& out, std::
             {"jacobian_geometric", rows(k.arm.geometric_jacobian)},
             {"task_jacobian", rows(task)},
         };
+        if (!urdf_info.is_null()) {
+            j["urdf"] = urdf_info;
+        }
         out << j.dump() << "\n";
         return 0;
     }

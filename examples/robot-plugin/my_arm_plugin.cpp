@@ -121,7 +121,8 @@ class MyArm : public needlesteer::RobotHardware {
         if (ok) {
             positions_ = q;
         }
-        std::uint32_t f = ok ? 0U : needlesteer::robotFaultBit(needlesteer::RobotFault::Communication);
+        std::uint32_t f =
+            ok ? 0U : needlesteer::robotFaultBit(needlesteer::RobotFault::Communication);
         if (estop_.load(std::memory_order_acquire)) {
             f |= needlesteer::robotFaultBit(needlesteer::RobotFault::EmergencyStop);
         }
@@ -135,8 +136,8 @@ class MyArm : public needlesteer::RobotHardware {
         // Enforce the hardware's own limits as well (the controller already keeps 1 deg in).
         for (int i = 0; i < kArmJoints; ++i) {
             const double c = commands_(i);
-            if (std::isfinite(c) && (c < model_.joint(i).lower_limit ||
-                                     c > model_.joint(i).upper_limit)) {
+            if (std::isfinite(c) &&
+                (c < model_.joint(i).lower_limit || c > model_.joint(i).upper_limit)) {
                 return false;
             }
         }

@@ -121,8 +121,8 @@ void destroy(RobotHardware* hardware) {
     delete hardware;
 }
 
-const RobotPluginDescriptor kDescriptor{needlesteer::kRobotPluginAbiVersion,
-                                        "simulated arm", &create, &destroy};
+const RobotPluginDescriptor kDescriptor{needlesteer::kRobotPluginAbiVersion, "simulated arm",
+                                        &create, &destroy};
 
 }  // namespace
 

@@ -54,7 +54,7 @@ inline constexpr const char* kRobotPluginEntryPoint = "needlesteer_robot_plugin"
 // What the host hands create(). Everything it points to outlives the hardware.
 struct RobotPluginContext {
     std::uint32_t host_abi_version = kRobotPluginAbiVersion;
-    const SerialManipulator* arm = nullptr;    // the model the controller uses (limits, speeds)
+    const SerialManipulator* arm = nullptr;      // the model the controller uses (limits, speeds)
     const double* initial_joints_rad = nullptr;  // 6 values, or null: where a *simulated* arm
                                                  // starts (a real driver reads its encoders)
     const char* options = "";                    // the configuration's robot.plugin_options

@@ -22,9 +22,9 @@ std::string absolutePath(const std::string& path) {
                                "permission)");
     }
     if (!std::filesystem::is_regular_file(status)) {
-        throw RobotPluginError(path + ": expected a robot plugin (a shared library file), got " +
-                               (std::filesystem::is_directory(status) ? "a directory"
-                                                                      : "a device or a pipe"));
+        throw RobotPluginError(
+            path + ": expected a robot plugin (a shared library file), got " +
+            (std::filesystem::is_directory(status) ? "a directory" : "a device or a pipe"));
     }
     // An absolute path: dlopen never searches the library path for it.
     return std::filesystem::absolute(path, ec).lexically_normal().string();
@@ -107,7 +107,8 @@ std::string LoadedRobotPlugin::describe() const {
 RobotPluginInfo probeRobotPlugin(const std::string& path) {
     const std::string absolute = absolutePath(path);
     const OpenedLibrary library = openChecked(absolute);
-    RobotPluginInfo info{absolute, pluginName(*library.descriptor), library.descriptor->abi_version};
+    RobotPluginInfo info{absolute, pluginName(*library.descriptor),
+                         library.descriptor->abi_version};
     const std::lock_guard<std::mutex> lock(loaderMutex());
     dlclose(library.handle);
     return info;

@@ -22,8 +22,8 @@ class RobotPluginError : public std::runtime_error {
 
 struct RobotPluginRequest {
     std::string path;
-    std::string options;                      // passed to create() as context.options
-    const SerialManipulator* arm = nullptr;   // must outlive the plugin
+    std::string options;                        // passed to create() as context.options
+    const SerialManipulator* arm = nullptr;     // must outlive the plugin
     std::optional<JointVector> initial_joints;  // for a simulated arm's start
 };
 
