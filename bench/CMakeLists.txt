@@ -23,6 +23,11 @@ if(TARGET bench_control AND orocos_kdl_FOUND)
     target_compile_definitions(bench_control PRIVATE NEEDLESTEER_HAVE_KDL=1)
 endif()
 
+if(TARGET bench_control AND TARGET needlesteer_kdl_parser)
+    target_link_libraries(bench_control PRIVATE needlesteer_kdl_parser)
+    target_compile_definitions(bench_control PRIVATE NEEDLESTEER_HAVE_KDL_PARSER=1)
+endif()
+
 # The console view's paint cost needs the widgets (Qt offscreen platform).
 if(TARGET bench_view)
     target_link_libraries(bench_view PRIVATE needlesteer_widgets_view needlesteer_widgets_calibration)

@@ -1,6 +1,8 @@
 // bench_control: the cost of one steering control cycle, and the Viper s650's forward
 // kinematics and geometric Jacobian against Orocos KDL on the same chain (same run, same
-// configurations), with the largest difference between the two results.
+// configurations), with the largest difference between the two results; then FK + Jacobian
+// from the URDF chains (resources/robots/*.urdf) against the DH table and against KDL on the
+// same URDF through kdl_parser.
 //
 //   bench_control [--samples N]
 //
@@ -14,12 +16,17 @@
 #include <string>
 #include <vector>
 
+#include "core/arm/shipped_arms.h"
 #include "core/common/angles.h"
 #include "core/control/steering_cycle.h"
 #include "core/kinematics/insertion_task.h"
 #include "core/kinematics/vertical_pose_solver.h"
 #include "core/kinematics/viper_s650.h"
 
+#ifdef NEEDLESTEER_HAVE_KDL_PARSER
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+#endif
 #ifdef NEEDLESTEER_HAVE_KDL
 #include <kdl/chain.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
@@ -73,6 +80,122 @@ std::vector<JointVector> randomConfigurations(const needlesteer::SerialManipulat
         out.push_back(q);
     }
     return out;
+}
+
+// FK + both Jacobians in one pass (kinematics()) of two arms, batch for batch in turn, so that
+// the shared machine's load falls on both alike.
+std::pair<Figures, Figures> kinematicsCost(const needlesteer::SerialManipulator& a,
+                                           const std::vector<JointVector>& qa,
+                                           const needlesteer::SerialManipulator& b,
+                                           const std::vector<JointVector>& qb, int batches) {
+    std::vector<double> fa, fb;
+    for (int n = 0; n < batches; ++n) {
+        fa.push_back(
+            measure(1, 2000, [&](int i) {
+                g_sink = g_sink +
+                         a.kinematics(qa[static_cast<std::size_t>(i) & 1023]).pose_jacobian(0, 0);
+            }).median_ns);
+        fb.push_back(
+            measure(1, 2000, [&](int i) {
+                g_sink = g_sink +
+                         b.kinematics(qb[static_cast<std::size_t>(i) & 1023]).pose_jacobian(0, 0);
+            }).median_ns);
+    }
+    const auto figures = [](std::vector<double> v) {
+        std::sort(v.begin(), v.end());
+        return Figures{v[v.size() / 2], v[std::min(v.size() - 1, v.size() * 99 / 100)]};
+    };
+    return {figures(fa), figures(fb)};
+}
+
+void benchUrdf(int batches) {
+    using namespace needlesteer;
+    std::printf(
+        "\nURDF chains (base_link -> needle_holder), FK + pose and geometric Jacobians "
+        "in one pass:\n");
+    SerialManipulator dh = viperS650();
+    dh.setToolFrame(DualQuaternion::fromTranslation({0.0, 0.0, 0.05}));
+    const std::vector<JointVector> qs = randomConfigurations(dh, 1024);
+    for (const char* name : {"viper_s650_urdf", "ur5e"}) {
+        const UrdfArm urdf = loadUrdfArm(shippedUrdf(name), name);
+        const std::vector<JointVector> uq = randomConfigurations(urdf.arm, 1024);
+        const auto [chain, table] = kinematicsCost(urdf.arm, uq, dh, qs, batches);
+        std::printf(
+            "  %-16s URDF chain median %6.1f ns p99 %6.1f ns | Viper DH table + tool "
+            "median %6.1f ns p99 %6.1f ns | ratio %.2f\n",
+            name, chain.median_ns, chain.p99_ns, table.median_ns, table.p99_ns,
+            chain.median_ns / table.median_ns);
+        if (std::string(name) == "viper_s650_urdf") {
+            double d = 0.0;
+            for (const JointVector& q : qs) {
+                d = std::max(
+                    d, (urdf.arm.fkm(q).toTransform().matrix() - dh.fkm(q).toTransform().matrix())
+                           .cwiseAbs()
+                           .maxCoeff());
+            }
+            std::printf(
+                "  viper_s650.urdf vs the DH table: largest difference %.2e (m, "
+                "rotation entries) over %zu configurations\n",
+                d, qs.size());
+        }
+#ifdef NEEDLESTEER_HAVE_KDL_PARSER
+        KDL::Tree tree;
+        KDL::Chain chain_kdl;
+        if (!kdl_parser::treeFromString(shippedUrdf(name), tree) ||
+            !tree.getChain("base_link", "needle_holder", chain_kdl)) {
+            std::printf("  kdl_parser could not read %s\n", name);
+            continue;
+        }
+        KDL::ChainFkSolverPos_recursive fk(chain_kdl);
+        KDL::ChainJntToJacSolver jac(chain_kdl);
+        std::vector<KDL::JntArray> kqs;
+        for (const JointVector& q : uq) {
+            KDL::JntArray k(kArmJoints);
+            for (int i = 0; i < kArmJoints; ++i) {
+                k(static_cast<unsigned>(i)) = q(i);
+            }
+            kqs.push_back(k);
+        }
+        KDL::Frame frame;
+        KDL::Jacobian jacobian(kArmJoints);
+        const Figures kdl = measure(batches, 2000, [&](int i) {
+            const KDL::JntArray& k = kqs[static_cast<std::size_t>(i) & 1023];
+            fk.JntToCart(k, frame);
+            jac.JntToJac(k, jacobian);
+            g_sink = g_sink + frame.p.x() + jacobian(0, 0);
+        });
+        double dp = 0.0, dr = 0.0, dj = 0.0;
+        for (std::size_t n = 0; n < uq.size(); ++n) {
+            fk.JntToCart(kqs[n], frame);
+            jac.JntToJac(kqs[n], jacobian);
+            const Eigen::Isometry3d t = urdf.arm.fkm(uq[n]).toTransform();
+            const GeometricJacobian j = urdf.arm.geometricJacobian(uq[n]);
+            Eigen::Matrix3d r;
+            for (int a = 0; a < 3; ++a) {
+                dp = std::max(dp, std::abs(t.translation()(a) - frame.p(a)));
+                for (int b = 0; b < 3; ++b) {
+                    r(a, b) = frame.M(a, b);
+                }
+            }
+            dr = std::max(dr, Eigen::AngleAxisd(r.transpose() * t.linear()).angle());
+            for (int a = 0; a < 6; ++a) {
+                for (int b = 0; b < kArmJoints; ++b) {
+                    dj = std::max(dj, std::abs(j(a, b) - jacobian(static_cast<unsigned>(a),
+                                                                  static_cast<unsigned>(b))));
+                }
+            }
+        }
+        std::printf(
+            "  %-16s KDL (kdl_parser) FK + Jacobian median %6.1f ns p99 %6.1f ns; the "
+            "URDF chain %.2fx faster; largest difference %.2e mm, %.2e rad, Jacobian "
+            "%.2e (target 1e-6 mm, 1e-6 rad: %s)\n",
+            name, kdl.median_ns, kdl.p99_ns, kdl.median_ns / chain.median_ns, dp * 1e3, dr, dj,
+            dp * 1e3 <= 1e-6 && dr <= 1e-6 ? "met" : "NOT met");
+#endif
+    }
+#ifndef NEEDLESTEER_HAVE_KDL_PARSER
+    std::printf("  kdl_parser not found at configure time: the KDL comparison is skipped\n");
+#endif
 }
 
 void benchCycle(int batches) {
@@ -223,6 +346,7 @@ int main(int argc, char** argv) {
     std::printf("Orocos KDL not found at configure time: the comparison is skipped\n");
 #endif
 
+    benchUrdf(batches);
     benchCycle(batches);
     return 0;
 }

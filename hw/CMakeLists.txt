@@ -9,7 +9,7 @@ needlesteer_component(needlesteer_hw_simulated simulated LIBS needlesteer_hw_rob
 needlesteer_component(needlesteer_hw_camera    camera    LIBS needlesteer_core_vision needlesteer_core_scenario ${OpenCV_LIBS} Threads::Threads)
 needlesteer_component(needlesteer_hw_link      link      LIBS needlesteer_core_control OpenIGTLink::OpenIGTLink nlohmann_json::nlohmann_json Threads::Threads)
 needlesteer_component(needlesteer_hw_recording recording LIBS needlesteer_core_session needlesteer_core_procedure needlesteer_core_vision needlesteer_hw_rt Threads::Threads)
-needlesteer_component(needlesteer_hw_config    config    LIBS needlesteer_core_procedure nlohmann_json::nlohmann_json)
+needlesteer_component(needlesteer_hw_config    config    LIBS needlesteer_core_procedure needlesteer_core_arm nlohmann_json::nlohmann_json)
 
 add_library(needlesteer_hw INTERFACE)
 target_link_libraries(needlesteer_hw INTERFACE

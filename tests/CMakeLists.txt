@@ -94,7 +94,10 @@ if(TARGET needlesteer-controller)
     target_compile_definitions(test_app PRIVATE
         NEEDLESTEER_CONTROLLER_EXE="$<TARGET_FILE:needlesteer-controller>")
     target_compile_definitions(test_app_controller PRIVATE
-        NEEDLESTEER_CONTROLLER_EXE="$<TARGET_FILE:needlesteer-controller>")
+        NEEDLESTEER_CONTROLLER_EXE="$<TARGET_FILE:needlesteer-controller>"
+        NEEDLESTEER_TEST_FUTURE_ABI_PLUGIN="$<TARGET_FILE:test_future_abi_plugin>"
+        NEEDLESTEER_TEST_NOT_A_PLUGIN="$<TARGET_FILE:test_not_a_plugin>")
+    add_dependencies(test_app_controller test_future_abi_plugin test_not_a_plugin)
 endif()
 
 # The command-line surface, through the real executable.

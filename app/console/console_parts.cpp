@@ -99,6 +99,27 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
                 QObject::tr("Remote controller %1").arg(QString::fromStdString(address));
             break;
         }
+        case RobotBackend::Plugin: {
+            // A driver plugin runs under needlesteer-controller on the robot's computer (its
+            // real-time loop, its e-stop chain); the console drives it through backend
+            // "remote". Said at every Start, never a silent fallback.
+            const std::string plugin = config.robot.plugin;
+            parts.warnings.push_back(
+                QObject::tr("robot.backend \"plugin\": run needlesteer-controller --robot "
+                            "plugin:%1 on the robot's computer and set robot.backend \"remote\"")
+                    .arg(QString::fromStdString(plugin)));
+            parts.rig_factory = [plugin](const Scenario&,
+                                         std::string& error) -> std::unique_ptr<SteeringRig> {
+                error =
+                    "this console drives a robot plugin through needlesteer-controller: run "
+                    "needlesteer-controller --robot plugin:" +
+                    plugin + " and set robot.backend \"remote\" (docs/robots.md)";
+                return nullptr;
+            };
+            parts.rig_summary = QObject::tr("Robot plugin %1 (through needlesteer-controller)")
+                                    .arg(QString::fromStdString(plugin));
+            break;
+        }
     }
     return parts;
 }

@@ -80,8 +80,9 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     auto* robot = new QWidget(tabs);
     auto* rf = new QFormLayout(robot);
     backend_ = new QComboBox(robot);
-    backend_->addItems(
-        {tr("Simulated rig (in this process)"), tr("Remote controller (needlesteer-controller)")});
+    backend_->addItems({tr("Simulated rig (in this process)"),
+                        tr("Remote controller (needlesteer-controller)"),
+                        tr("Robot driver plugin (robot.plugin)")});
     address_ = new QLineEdit(robot);
     address_->setPlaceholderText(QStringLiteral("host:port"));
     rf->addRow(tr("Backend"), backend_);
@@ -189,6 +190,7 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
 }
 
 void SettingsDialog::load(const RigConfig& c) {
+    loaded_ = c;
     camera_source_->setCurrentIndex(static_cast<int>(c.camera.source));
     camera_device_->setText(QString::fromStdString(c.camera.device));
     camera_video_->setText(QString::fromStdString(c.camera.video_file));
@@ -225,7 +227,7 @@ void SettingsDialog::load(const RigConfig& c) {
 }
 
 RigConfig SettingsDialog::edited() const {
-    RigConfig c;
+    RigConfig c = loaded_;
     c.camera.source = static_cast<CameraSource>(camera_source_->currentIndex());
     c.camera.device = camera_device_->text().trimmed().toStdString();
     c.camera.video_file = camera_video_->text().trimmed().toStdString();

@@ -35,6 +35,7 @@ class SettingsDialog : public QDialog {
   private:
     RigConfig edited() const;
     void load(const RigConfig& config);
+    RigConfig loaded_;  // the keys the dialog does not show (robot.arm, robot.plugin, ...)
 
     QString config_path_;
     QComboBox* camera_source_ = nullptr;

@@ -3,6 +3,7 @@
 #include "app/args/arguments.h"
 #include "core/scenario/scenario_loader.h"
 #include "hw/link/token_file.h"
+#include "hw/robot/robot_plugin_loader.h"
 
 namespace needlesteer::controller {
 
@@ -16,7 +17,8 @@ cli::Arguments declare() {
     a.option("listen", true, "ADDR:PORT to serve the console on (default 127.0.0.1:18944)")
         .option("token-file", true, "file holding the token a console must send to connect")
         .option("rate", true, "control loop rate in Hz (default 1000)")
-        .option("robot", true, "robot backend: simulated (default)")
+        .option("robot", true, "robot backend: simulated (default) or plugin:PATH")
+        .option("plugin-options", true, "options string for the robot plugin")
         .option("scenario", true, "scenario JSON the simulated rig is built from")
         .option("log", true, "append state changes and link events to this file")
         .option("sessions", true, "record each insertion's session in this folder")
@@ -32,7 +34,9 @@ cli::Arguments declare() {
 
 std::string controllerUsage() {
     return "Usage: needlesteer-controller [--listen ADDR:PORT] [--token-file FILE] [--rate HZ]\n"
-           "                              [--robot NAME] [--scenario FILE] [--log FILE]\n"
+           "                              [--robot simulated | --robot plugin:PATH\n"
+           "                               [--plugin-options TEXT]] [--scenario FILE] [--log "
+           "FILE]\n"
            "                              [--sessions DIR | --no-record]\n"
            "                              [--no-realtime-priority] [--no-memory-lock]\n"
            "\n"
@@ -76,9 +80,28 @@ ControllerOptions parseControllerOptions(const std::vector<std::string>& args) {
                               std::to_string(static_cast<int>(kMinRateHz)) + " to " +
                               std::to_string(static_cast<int>(kMaxRateHz)) + " Hz");
     }
-    o.robot = a.value("robot").value_or(o.robot);
-    if (o.robot != "simulated") {
-        throw cli::UsageError("--robot " + o.robot + ": unknown backend; expected: simulated");
+    const std::string robot = a.value("robot").value_or(o.robot);
+    constexpr const char* kPluginPrefix = "plugin:";
+    if (robot.rfind(kPluginPrefix, 0) == 0) {
+        const std::string path = robot.substr(std::string(kPluginPrefix).size());
+        if (path.empty()) {
+            throw cli::UsageError("--robot plugin:PATH: expected the plugin's path after plugin:");
+        }
+        try {
+            const RobotPluginInfo info = probeRobotPlugin(path);
+            o.robot_plugin = info.path;
+            o.robot_plugin_name = info.name;
+        } catch (const RobotPluginError& e) {
+            throw cli::UsageError("--robot " + robot + ": " + e.what());
+        }
+        o.robot = "plugin";
+    } else if (robot != "simulated") {
+        throw cli::UsageError("--robot " + robot +
+                              ": unknown backend; expected simulated or plugin:PATH");
+    }
+    o.plugin_options = a.value("plugin-options").value_or("");
+    if (a.has("plugin-options") && o.robot != "plugin") {
+        throw cli::UsageError("--plugin-options: expected it with --robot plugin:PATH");
     }
     o.scenario_file = a.value("scenario");
     if (o.scenario_file) {

@@ -13,7 +13,10 @@
 //   --token-file FILE    the shared secret a console must send in `auth` (16 characters
 //                        at least, the file readable by its owner only)
 //   --rate HZ            control loop rate (default 1000)
-//   --robot NAME         robot backend (default: simulated, the simulated Viper s650)
+//   --robot NAME         robot backend: simulated (default, the simulated Viper s650) or
+//                        plugin:PATH, a robot driver plugin (hw/robot/robot_plugin.h),
+//                        checked when the options are parsed (loadable, ABI version)
+//   --plugin-options S   the options string the plugin is created with
 //   --scenario FILE      the scenario the simulated rig is built from (default: the
 //                        simulation defaults)
 //   --log FILE           append every state change and link event to FILE
@@ -30,7 +33,10 @@ struct ControllerOptions {
     std::string token;  // read from --token-file; empty without one
     std::optional<std::string> token_file;
     double rate_hz = 1000.0;
-    std::string robot = "simulated";
+    std::string robot = "simulated";  // "simulated" or "plugin"
+    std::string robot_plugin;         // for "plugin": the absolute path of the library
+    std::string robot_plugin_name;    // as the plugin names itself
+    std::string plugin_options;
     std::optional<std::string> scenario_file;
     std::optional<Scenario> scenario;  // loaded from scenario_file
     std::optional<std::string> log_file;

@@ -120,6 +120,13 @@ class SimulatedBackend : public ControllerBackend {
 
 std::unique_ptr<ControllerBackend> makeBackend(const ControllerOptions& options, EventLog& log,
                                                std::string& error) {
+    if (options.robot != "simulated") {
+        // Never the simulated rig in a plugin's place: the plugin backend is built by the rig
+        // assembly (loadRobotPlugin, hw/robot/robot_plugin_loader.h), not wired here yet.
+        error = "robot plugin '" + options.robot_plugin_name + "' (" + options.robot_plugin +
+                "): this controller does not run robot plugins yet (docs/robots.md)";
+        return nullptr;
+    }
     try {
         Scenario scenario = options.scenario ? *options.scenario
                                              : parseScenario(kDefaultScenario, "built-in scenario");

@@ -1,12 +1,15 @@
 #include "hw/config/rig_config.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 #include <vector>
 
 #include <nlohmann/json.hpp>
+
+#include "core/common/angles.h"
 
 namespace needlesteer {
 
@@ -147,7 +150,26 @@ class ObjectReader {
 constexpr std::array<const char*, 3> kCameraSources{"simulated", "device", "video_file"};
 constexpr std::array<const char*, 2> kTrackings{"manual", "automatic"};
 constexpr std::array<const char*, 2> kStallPolicies{"pause", "continue"};
-constexpr std::array<const char*, 2> kBackends{"simulated", "remote"};
+constexpr std::array<const char*, 3> kBackends{"simulated", "remote", "plugin"};
+constexpr std::array<const char*, 4> kArms{"viper_s650", "viper_s650_urdf", "ur5e", "urdf"};
+
+bool isUrdfArm(const ArmChoice& arm) {
+    return arm.arm != "viper_s650";
+}
+
+void checkFile(const ObjectReader& r, const std::string& path, const std::string& file,
+               const char* what) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (ec || !std::filesystem::exists(status)) {
+        r.fail(path, std::string("expected ") + what + ", got \"" + file +
+                         "\" (missing, a broken link, or no permission)");
+    }
+    if (!std::filesystem::is_regular_file(status)) {
+        r.fail(path, std::string("expected ") + what + ", got \"" + file +
+                         "\" (a directory or a device)");
+    }
+}
 
 void checkAddress(const ObjectReader& r, const std::string& path, const std::string& address) {
     const auto colon = address.rfind(':');
@@ -192,8 +214,39 @@ void readRobot(const Json& j, const std::string& source, RobotSettings& s) {
     s.controller_address = r.string("controller_address", s.controller_address);
     s.controller_token_file = r.string("controller_token_file", s.controller_token_file);
     s.simulation_speed = r.number("simulation_speed", s.simulation_speed, 1.0, 100.0);
+    s.plugin = r.string("plugin", s.plugin);
+    s.plugin_options = r.string("plugin_options", s.plugin_options);
+    s.arm.arm = kArms[r.choice("arm", 0, kArms)];
+    s.arm.urdf_path = r.string("urdf", s.arm.urdf_path);
+    s.arm.links.base_link = r.string("base_link", s.arm.links.base_link);
+    s.arm.links.tip_link = r.string("tip_link", s.arm.links.tip_link);
     r.finish();
     checkAddress(r, "robot.controller_address", s.controller_address);
+    if (s.backend == RobotBackend::Plugin) {
+        if (s.plugin.empty()) {
+            r.fail("robot.plugin", "expected the path of a robot plugin for backend \"plugin\"");
+        }
+        checkFile(r, "robot.plugin", s.plugin, "a robot plugin (a shared library file)");
+    }
+    if (s.arm.arm == "urdf") {
+        if (s.arm.urdf_path.empty()) {
+            r.fail("robot.urdf", "expected the path of a URDF file for arm \"urdf\"");
+        }
+    } else if (!s.arm.urdf_path.empty()) {
+        r.fail("robot.urdf", "given, but robot.arm is \"" + s.arm.arm +
+                                 "\"; set robot.arm to \"urdf\" or leave robot.urdf empty");
+    }
+    if (!isUrdfArm(s.arm) && (!s.arm.links.base_link.empty() || !s.arm.links.tip_link.empty())) {
+        r.fail(s.arm.links.base_link.empty() ? "robot.tip_link" : "robot.base_link",
+               "the built-in Viper s650 has no links to choose; leave it empty or choose a URDF "
+               "arm");
+    }
+    // The URDF itself: every refusal of the loader, with its reason.
+    try {
+        (void)loadArmChoice(s.arm);
+    } catch (const UrdfError& e) {
+        r.fail(s.arm.arm == "urdf" ? "robot.urdf" : "robot.arm", e.what());
+    }
 }
 
 }  // namespace
@@ -251,6 +304,7 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
             checkAddress(s, "slicer.listen", c.slicer.listen);
         }
     }
+    c.needle_holder = needleHolderDefault(c.robot.arm);
     if (const Json* j = r.object("needle_holder")) {
         ObjectReader t(*j, "needle_holder", source_name);
         c.needle_holder.translation_mm =
@@ -258,6 +312,14 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
         c.needle_holder.rotation_deg =
             t.numbers<3>("rotation_deg", c.needle_holder.rotation_deg, -180.0, 180.0);
         t.finish();
+        const ToolTransform identity = needleHolderDefault(c.robot.arm);
+        if (isUrdfArm(c.robot.arm) && (c.needle_holder.translation_mm != identity.translation_mm ||
+                                       c.needle_holder.rotation_deg != identity.rotation_deg)) {
+            t.fail("needle_holder", "with robot.arm \"" + c.robot.arm.arm +
+                                        "\" the needle holder is the URDF's tip link; expected "
+                                        "translation_mm [0, 0, 0] and rotation_deg [0, 0, 0] "
+                                        "(put the holder in the URDF)");
+        }
     }
     if (const Json* j = r.object("insertion_pid")) {
         ObjectReader p(*j, "insertion_pid", source_name);
@@ -336,7 +398,13 @@ std::string writeRigConfig(const RigConfig& c) {
     j["robot"] = {{"backend", kBackends[static_cast<std::size_t>(c.robot.backend)]},
                   {"controller_address", c.robot.controller_address},
                   {"controller_token_file", c.robot.controller_token_file},
-                  {"simulation_speed", c.robot.simulation_speed}};
+                  {"simulation_speed", c.robot.simulation_speed},
+                  {"plugin", c.robot.plugin},
+                  {"plugin_options", c.robot.plugin_options},
+                  {"arm", c.robot.arm.arm},
+                  {"urdf", c.robot.arm.urdf_path},
+                  {"base_link", c.robot.arm.links.base_link},
+                  {"tip_link", c.robot.arm.links.tip_link}};
     j["needle_holder"] = {{"translation_mm", c.needle_holder.translation_mm},
                           {"rotation_deg", c.needle_holder.rotation_deg}};
     const auto gains = [](const PidTriple& g) {
@@ -365,6 +433,36 @@ const char* toString(TipTracking tracking) {
 }
 const char* toString(RobotBackend backend) {
     return kBackends[static_cast<std::size_t>(backend)];
+}
+
+ToolTransform needleHolderDefault(const ArmChoice& arm) {
+    ToolTransform t;
+    if (isUrdfArm(arm)) {
+        t.translation_mm = {0.0, 0.0, 0.0};
+    }
+    return t;
+}
+
+SerialManipulator rigArm(const RigConfig& config) {
+    const ArmChoice& arm = config.robot.arm;
+    try {
+        if (isUrdfArm(arm)) {
+            return armWithNeedleHolder(arm);
+        }
+    } catch (const UrdfError& e) {
+        throw RigConfigError("rig configuration", arm.arm == "urdf" ? "robot.urdf" : "robot.arm",
+                             e.what());
+    }
+    // The Viper's holder: the needle_holder transform after the tool-changer face.
+    SerialManipulator viper = armWithNeedleHolder(arm, 0.0);
+    const ToolTransform& h = config.needle_holder;
+    const Eigen::Quaterniond r(
+        Eigen::AngleAxisd(degToRad(h.rotation_deg[2]), Eigen::Vector3d::UnitZ()) *
+        Eigen::AngleAxisd(degToRad(h.rotation_deg[1]), Eigen::Vector3d::UnitY()) *
+        Eigen::AngleAxisd(degToRad(h.rotation_deg[0]), Eigen::Vector3d::UnitX()));
+    viper.setToolFrame(DualQuaternion::fromRotationTranslation(
+        r, Eigen::Vector3d(h.translation_mm[0], h.translation_mm[1], h.translation_mm[2]) * 1e-3));
+    return viper;
 }
 
 }  // namespace needlesteer

@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/arm/shipped_arms.h"
 #include "core/procedure/procedure_policy.h"
 
 // The rig configuration (`needlesteer.rig/1`, docs/rig-configuration.md): what the console
@@ -17,7 +18,7 @@ inline constexpr const char* kRigConfigFormat = "needlesteer.rig/1";
 
 enum class CameraSource { Simulated, Device, VideoFile };
 enum class TipTracking { Manual, Automatic };
-enum class RobotBackend { Simulated, Remote };
+enum class RobotBackend { Simulated, Remote, Plugin };
 
 struct CameraSettings {
     CameraSource source = CameraSource::Simulated;
@@ -40,10 +41,19 @@ struct RobotSettings {
     // above 1 the same control cycle runs in simulated time, that many times faster than
     // the wall clock (demonstrations, tests). A real rig always runs in real time.
     double simulation_speed = 1.0;
+    // backend "plugin": the driver plugin's shared library (hw/robot/robot_plugin.h) and the
+    // free-form options string it is created with.
+    std::string plugin;
+    std::string plugin_options;
+    // The arm's kinematics (core/arm/shipped_arms.h): robot.arm, robot.urdf, robot.base_link,
+    // robot.tip_link. Every backend's controller uses it; the simulated rig simulates it.
+    ArmChoice arm;
 };
 
-// The needle holder's frame in the tool-changer (flange) frame: translation, then fixed-axis
-// rotations about x, y and z (roll, pitch, yaw).
+// The needle holder's frame in the tool-changer (flange) frame of the built-in Viper s650
+// (robot.arm "viper_s650"): translation, then fixed-axis rotations about x, y and z (roll,
+// pitch, yaw). A URDF arm's needle holder is its tip link: the section must then be the
+// identity, which is its default for those arms (needleHolderDefault).
 struct ToolTransform {
     std::array<double, 3> translation_mm{0.0, 0.0, 50.0};
     std::array<double, 3> rotation_deg{0.0, 0.0, 0.0};
@@ -86,6 +96,8 @@ struct SlicerSettings {
     std::string listen;  // "ADDR:PORT", e.g. "127.0.0.1:18945"
 };
 
+ToolTransform needleHolderDefault(const ArmChoice& arm);
+
 struct RigConfig {
     CameraSettings camera;
     RobotSettings robot;
@@ -116,5 +128,11 @@ std::string writeRigConfig(const RigConfig& config);
 const char* toString(CameraSource source);
 const char* toString(TipTracking tracking);
 const char* toString(RobotBackend backend);
+
+// The arm the configuration names, base frame to needle holder: what the controller and the
+// simulated rig are built with. Throws RigConfigError (key path robot.arm or robot.urdf) when
+// the URDF is refused, with the loader's reason. parseRigConfig has already checked this
+// once; the file may have changed since.
+SerialManipulator rigArm(const RigConfig& config);
 
 }  // namespace needlesteer

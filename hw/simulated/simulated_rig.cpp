@@ -71,16 +71,20 @@ Eigen::Isometry3d SimulatedRig::trueHolderPose() const {
 }
 
 SteeringConfig SimulatedRig::steeringConfig() const {
+    return steeringConfigFor(scenario_, arm_);
+}
+
+SteeringConfig steeringConfigFor(const Scenario& scenario, const SerialManipulator& arm) {
     SteeringConfig c;
     c.duty_cycle.omega_ref_rad_s =
-        std::min(degToRad(scenario_.duty_cycle.omega_ref_deg_s), 0.9 * arm_.joint(5).max_speed);
-    c.duty_cycle.delta_s_mm = scenario_.duty_cycle.delta_s_mm;
-    c.duty_cycle.turns_per_cycle = scenario_.duty_cycle.turns_per_cycle;
-    c.duty_cycle.joint6_lower_rad = arm_.joint(5).lower_limit;
-    c.duty_cycle.joint6_upper_rad = arm_.joint(5).upper_limit;
-    c.max_depth_mm = scenario_.needle.max_depth_mm;
-    c.kappa_max_per_mm = scenario_.needle.kappa_max_per_mm;
-    c.entry = scenario_.entry;
+        std::min(degToRad(scenario.duty_cycle.omega_ref_deg_s), 0.9 * arm.joint(5).max_speed);
+    c.duty_cycle.delta_s_mm = scenario.duty_cycle.delta_s_mm;
+    c.duty_cycle.turns_per_cycle = scenario.duty_cycle.turns_per_cycle;
+    c.duty_cycle.joint6_lower_rad = arm.joint(5).lower_limit;
+    c.duty_cycle.joint6_upper_rad = arm.joint(5).upper_limit;
+    c.max_depth_mm = scenario.needle.max_depth_mm;
+    c.kappa_max_per_mm = scenario.needle.kappa_max_per_mm;
+    c.entry = scenario.entry;
     return c;
 }
 

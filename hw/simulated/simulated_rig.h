@@ -47,6 +47,12 @@ struct SimulatedRigOptions {
     TissueOptions tissue;  // dc_window_mm <= 0: the scenario's delta_s_mm
 };
 
+// The steering configuration a scenario implies for an arm (what SimulatedRig::steeringConfig
+// returns for its own): the duty-cycle parameters, the identified kappa_max and the entry for
+// the model tip, the max depth, joint 6's range, and the spin speed capped at 90 % of joint 6's
+// speed limit. For any robot backend, a plugin's as well.
+SteeringConfig steeringConfigFor(const Scenario& scenario, const SerialManipulator& arm);
+
 class SimulatedRig : public RobotHardware {
   public:
     // Throws std::runtime_error (naming the point) when no home pose reaches the entry.

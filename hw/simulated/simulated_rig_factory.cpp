@@ -73,6 +73,14 @@ Scenario withTruth(Scenario scenario) {
 }  // namespace
 
 SimulatedRigOptions simulatedRigOptions(const RigConfig& config, SimulatedRigOptions base) {
+    // The tissue measures the spinning fraction over one duty cycle of the controller.
+    base.tissue.dc_window_mm = config.duty_cycle.delta_s_mm;
+    if (config.robot.arm.arm != "viper_s650") {
+        // A URDF arm: its tip link is the needle holder (robot.arm, robot.urdf).
+        base.arm = rigArm(config);
+        base.arm_name = config.robot.arm.arm;
+        return base;
+    }
     const ToolTransform& tool = config.needle_holder;
     if (tool.translation_mm[0] != 0.0 || tool.translation_mm[1] != 0.0 ||
         tool.rotation_deg[0] != 0.0 || tool.rotation_deg[1] != 0.0 || tool.rotation_deg[2] != 0.0) {
@@ -85,8 +93,6 @@ SimulatedRigOptions simulatedRigOptions(const RigConfig& config, SimulatedRigOpt
             "needle_holder.translation_mm[2] must be above 0 mm for the simulated rig");
     }
     base.tool_length_m = tool.translation_mm[2] * 1e-3;
-    // The tissue measures the spinning fraction over one duty cycle of the controller.
-    base.tissue.dc_window_mm = config.duty_cycle.delta_s_mm;
     return base;
 }
 
@@ -94,6 +100,14 @@ SteeringConfig steeringConfigFor(const SimulatedRig& rig, const Scenario& scenar
                                  const RigConfig& config) {
     SteeringConfig c = rig.steeringConfig();
     c.duty_cycle.omega_ref_rad_s = degToRad(config.duty_cycle.omega_ref_deg_s);
+    const double spin_limit = 0.9 * rig.arm().joint(5).max_speed;
+    if (c.duty_cycle.omega_ref_rad_s > spin_limit) {
+        std::ostringstream m;
+        m << "duty_cycle.omega_ref_deg_s (" << config.duty_cycle.omega_ref_deg_s
+          << ") is above 90 % of the arm's joint 6 speed limit (" << radToDeg(spin_limit)
+          << " deg/s for " << config.robot.arm.arm << "); lower it";
+        throw std::runtime_error(m.str());
+    }
     c.duty_cycle.delta_s_mm = config.duty_cycle.delta_s_mm;
     c.insertion.tilt = gains(config.insertion_pid.tilt);
     c.insertion.lateral = gains(config.insertion_pid.lateral);

@@ -112,6 +112,71 @@ TEST(RigConfig, EveryErrorNamesItsKeyPath) {
     EXPECT_EQ(errorPath("{" + f + R"(, "robot": {}, "robot": {}})"), "robot");
 }
 
+// The arm and the robot plugin: robot.arm, robot.urdf, robot.base_link, robot.tip_link,
+// robot.backend "plugin", robot.plugin, robot.plugin_options.
+TEST(RigConfig, TheArmAndThePluginAreCheckedAtLoad) {
+    const std::string f = R"("format": "needlesteer.rig/1")";
+    const std::string ur5e = std::string(NEEDLESTEER_SOURCE_DIR) + "/resources/robots/ur5e.urdf";
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"arm": "kuka"}})"), "robot.arm");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"arm": "urdf"}})"), "robot.urdf");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"arm": "urdf", "urdf": "/nonexistent.urdf"}})"),
+              "robot.urdf");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"urdf": ")" + ur5e + R"("}})"), "robot.urdf");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"tip_link": "tool0"}})"), "robot.tip_link");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"arm": "ur5e", "tip_link": "gripper"}})"),
+              "robot.arm");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"backend": "plugin"}})"), "robot.plugin");
+    EXPECT_EQ(
+        errorPath("{" + f + R"(, "robot": {"backend": "plugin", "plugin": "/nonexistent.so"}})"),
+        "robot.plugin");
+    EXPECT_EQ(errorPath("{" + f + R"(, "robot": {"backend": "plugin", "plugin": "/tmp"}})"),
+              "robot.plugin");
+    // A URDF arm's needle holder is its tip link: the section must be the identity.
+    EXPECT_EQ(
+        errorPath(
+            "{" + f +
+            R"(, "robot": {"arm": "ur5e"}, "needle_holder": {"translation_mm": [0, 0, 50]}})"),
+        "needle_holder");
+    const std::string missing =
+        errorText("{" + f + R"(, "robot": {"arm": "ur5e", "tip_link": "gripper"}})");
+    EXPECT_NE(missing.find("robot.arm: ur5e.urdf (built in): missing link: the tip link 'gripper'"),
+              std::string::npos)
+        << missing;
+    const std::string plugin =
+        errorText("{" + f + R"(, "robot": {"backend": "plugin", "plugin": "/nonexistent.so"}})");
+    EXPECT_NE(plugin.find("robot.plugin: expected a robot plugin (a shared library file), got "
+                          "\"/nonexistent.so\" (missing"),
+              std::string::npos)
+        << plugin;
+
+    // Accepted: the UR5e with its needle holder at the identity by default, a URDF file with
+    // its links, a plugin.
+    const RigConfig ur = parseRigConfig("{" + f + R"(, "robot": {"arm": "ur5e"}})", "test.json");
+    EXPECT_EQ(ur.needle_holder.translation_mm, (std::array<double, 3>{0.0, 0.0, 0.0}));
+    EXPECT_NEAR(rigArm(ur).fkm(JointVector::Zero()).translation().y(), -0.2829, 1e-12);
+    const RigConfig file = parseRigConfig(
+        "{" + f + R"(, "robot": {"arm": "urdf", "urdf": ")" + ur5e +
+            R"(", "base_link": "base_link", "tip_link": "tool0", "backend": "plugin", "plugin": ")" +
+            std::string(NEEDLESTEER_SOURCE_DIR) +
+            R"(/README.md", "plugin_options": "host=10.0.0.2"}})",
+        "test.json");
+    EXPECT_EQ(file.robot.backend, RobotBackend::Plugin);
+    EXPECT_EQ(file.robot.plugin_options, "host=10.0.0.2");
+    EXPECT_NEAR(rigArm(file).fkm(JointVector::Zero()).translation().y(), -0.2329, 1e-12);
+    // The Viper: the needle holder after the tool-changer face.
+    RigConfig viper;
+    viper.needle_holder.translation_mm = {0.0, 0.0, 80.0};
+    EXPECT_NEAR(rigArm(viper).fkm(JointVector::Zero()).translation().z(), 0.8116 + 0.08, 1e-12);
+    // Written and read back, with the dialog in between.
+    const std::string text = writeRigConfig(file);
+    EXPECT_EQ(writeRigConfig(parseRigConfig(text, "round-trip")), text);
+    SettingsDialog dialog(file, QString());
+    RigConfig back;
+    QString error;
+    ASSERT_TRUE(dialog.validate(back, error)) << error.toStdString();
+    EXPECT_EQ(writeRigConfig(back), text);
+}
+
 TEST(RigConfig, MessagesSayWhatWasExpectedAndWhatCameInstead) {
     const std::string text =
         errorText(R"({"format": "needlesteer.rig/1", "control_loop": {"rate_hz": 10}})");

@@ -139,7 +139,9 @@ void insertThroughThePlugin(const SimulatedRigOptions& options, const char* arm_
     Robot robot(plugin->hardware());
     std::string error;
     ASSERT_TRUE(bringUpRobotPlugin(*plugin, robot, error)) << error;
-    SteeringCycle cycle(rig.arm(), rig.steeringConfig());
+    // What a rig assembly does for a plugin: the steering configuration from the scenario and
+    // the arm, no simulated rig in the loop.
+    SteeringCycle cycle(rig.arm(), steeringConfigFor(paperScenario(), rig.arm()));
     auto channels = std::make_unique<SteeringChannels>();
     SteeringLoop loop(robot, cycle, *channels);
     channels->schedule.publish(makeSchedule({{0.0, 10.0, 0.5, 1}, {10.0, 20.0, 0.0, -1}}));
