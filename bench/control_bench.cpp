@@ -108,36 +108,57 @@ std::pair<Figures, Figures> kinematicsCost(const needlesteer::SerialManipulator&
     return {figures(fa), figures(fb)};
 }
 
+// The same arm as a DH table with a tool frame, as a hand-written model would be: the Viper's
+// table of viper_s650.h, UR's published UR5e table; the needle holder 50 mm along z.
+needlesteer::SerialManipulator dhTable(const std::string& name) {
+    using namespace needlesteer;
+    std::array<DhJoint, kArmJoints> rows = viperS650Joints();
+    if (name == "ur5e") {
+        const double a[6] = {0.0, -0.425, -0.3922, 0.0, 0.0, 0.0};
+        const double d[6] = {0.1625, 0.0, 0.0, 0.1333, 0.0997, 0.0996};
+        const double alpha[6] = {kPi / 2.0, 0.0, 0.0, kPi / 2.0, -kPi / 2.0, 0.0};
+        for (std::size_t i = 0; i < 6; ++i) {
+            rows[i] = DhJoint{};
+            rows[i].a = a[i];
+            rows[i].d = d[i];
+            rows[i].alpha = alpha[i];
+            rows[i].lower_limit = i == 2 ? -kPi : -2.0 * kPi;
+            rows[i].upper_limit = i == 2 ? kPi : 2.0 * kPi;
+            rows[i].max_speed = kPi;
+        }
+    }
+    SerialManipulator arm(rows);
+    arm.setToolFrame(DualQuaternion::fromTranslation({0.0, 0.0, 0.05}));
+    return arm;
+}
+
 void benchUrdf(int batches) {
     using namespace needlesteer;
     std::printf(
-        "\nURDF chains (base_link -> needle_holder), FK + pose and geometric Jacobians "
-        "in one pass:\n");
-    SerialManipulator dh = viperS650();
-    dh.setToolFrame(DualQuaternion::fromTranslation({0.0, 0.0, 0.05}));
-    const std::vector<JointVector> qs = randomConfigurations(dh, 1024);
+        "\nURDF chains (base_link -> needle_holder) against the same arm's DH table + tool, FK + "
+        "pose and geometric Jacobians in one pass, the same configurations:\n");
     for (const char* name : {"viper_s650_urdf", "ur5e"}) {
         const UrdfArm urdf = loadUrdfArm(shippedUrdf(name), name);
-        const std::vector<JointVector> uq = randomConfigurations(urdf.arm, 1024);
-        const auto [chain, table] = kinematicsCost(urdf.arm, uq, dh, qs, batches);
+        const SerialManipulator dh = dhTable(name);
+        const std::vector<JointVector> qs = randomConfigurations(urdf.arm, 1024);
+        const std::vector<JointVector>& uq = qs;
+        const auto [chain, table] = kinematicsCost(urdf.arm, qs, dh, qs, batches);
         std::printf(
-            "  %-16s URDF chain median %6.1f ns p99 %6.1f ns | Viper DH table + tool "
-            "median %6.1f ns p99 %6.1f ns | ratio %.2f\n",
+            "  %-16s URDF chain median %6.1f ns p99 %6.1f ns | DH table + tool median %6.1f ns "
+            "p99 %6.1f ns | ratio %.2f (target <= 1)\n",
             name, chain.median_ns, chain.p99_ns, table.median_ns, table.p99_ns,
             chain.median_ns / table.median_ns);
-        if (std::string(name) == "viper_s650_urdf") {
-            double d = 0.0;
-            for (const JointVector& q : qs) {
-                d = std::max(
-                    d, (urdf.arm.fkm(q).toTransform().matrix() - dh.fkm(q).toTransform().matrix())
-                           .cwiseAbs()
-                           .maxCoeff());
-            }
-            std::printf(
-                "  viper_s650.urdf vs the DH table: largest difference %.2e (m, "
-                "rotation entries) over %zu configurations\n",
-                d, qs.size());
+        double d = 0.0;
+        for (const JointVector& q : qs) {
+            d = std::max(d,
+                         (urdf.arm.fkm(q).toTransform().matrix() - dh.fkm(q).toTransform().matrix())
+                             .cwiseAbs()
+                             .maxCoeff());
         }
+        std::printf(
+            "  %-16s vs its DH table: largest difference %.2e (m, rotation entries) over %zu "
+            "configurations\n",
+            name, d, qs.size());
 #ifdef NEEDLESTEER_HAVE_KDL_PARSER
         KDL::Tree tree;
         KDL::Chain chain_kdl;
