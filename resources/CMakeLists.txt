@@ -6,3 +6,6 @@ target_link_libraries(needlesteer_resources PRIVATE Qt5::Core)
 
 install(DIRECTORY scenarios/ DESTINATION ${CMAKE_INSTALL_DATADIR}/needlesteer/scenarios
         FILES_MATCHING PATTERN "*.json")
+# The arms' URDFs (also compiled into core/arm): for labs to read and to copy (docs/robots.md).
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/needlesteer/robots
+        FILES_MATCHING PATTERN "*.urdf")
