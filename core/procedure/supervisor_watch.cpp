@@ -145,8 +145,11 @@ void InsertionSupervisor::checkStalePlan(double t_s, SupervisorActions& out) {
     }
     out.push_back(action::HoldMotion{});
     state_.stop();
-    stale_plan_ = false;
+    // The plan in force stays the stale one: after a Resume the guard looks ahead at once
+    // (and replans once more) before the needle goes on; a correction whose replan finds a
+    // way ends the watch.
     stale_retry_sent_ = false;
+    next_stale_check_mm_ = 0.0;
     const std::string ahead = text::fixed(policy_.stale_lookahead_mm, 0);
     out.push_back(action::Log{LogLevel::Error,
                               "STOP: no path from the tip, and the last plan would reach an "

@@ -78,9 +78,10 @@ class RemoteRig {
                                      double timeout_s = 2.0);
     std::vector<CommandReply> takeReplies();
 
-    // The console's rig operations (app/console RigSession), one command each. start()
-    // waits for both replies (set_schedule, then start) at most `timeout_s`; the others
-    // only queue their command and the replies, refusals included, come via takeReplies().
+    // The rig operations, one command each. start() waits for both replies (set_schedule,
+    // then start) at most `timeout_s`, for tools and tests; the console never calls it
+    // (RemoteSteeringRig only queues). The others only queue their command and the
+    // replies, refusals included, come via takeReplies().
     bool start(const DutyCycleSchedule& schedule, std::string& error, double timeout_s = 1.0);
     void updateSchedule(const DutyCycleSchedule& schedule) { sendSchedule(schedule); }
     void pause() { send(CommandName::Pause); }

@@ -173,14 +173,45 @@ TEST(SupervisorStalePlanGuard, ReplansOnceMoreThenStopsBeforeTheObstacle) {
     const auto* retry = first<action::RequestPlan>(a);
     ASSERT_NE(retry, nullptr);
     EXPECT_DOUBLE_EQ(retry->request.depth_mm, 37.5);
+    const auto retry_id = retry->request.id;  // `a` is reassigned below
     EXPECT_EQ(h.supervisor.phase(), RunPhase::Inserting);
     a = h.insertTo(37.6);  // waiting for the retry's answer
     EXPECT_EQ(h.supervisor.phase(), RunPhase::Inserting);
-    a = h.plans(failure(retry->request.id, "no path"));  // nothing again: stop at once
+    a = h.plans(failure(retry_id, "no path"));  // nothing again: stop at once
     EXPECT_EQ(h.supervisor.phase(), RunPhase::Stopped);
     EXPECT_EQ(count<action::HoldMotion>(a), 1);
     EXPECT_TRUE(notified(a, "no-safe-path"));
     EXPECT_TRUE(testing_support::recordedFault(a, "no_safe_path"));
+}
+
+// Resume after the guard's stop: the plan in force is still the stale one, so the guard
+// stays on -- one more replan at once, and a stop again when it finds nothing.
+TEST(SupervisorStalePlanGuard, ResumeKeepsTheGuardOnWhileThePlanIsStale) {
+    Scenario s = testing_support::supervisorScenario();
+    s.obstacles.push_back(circle("vessel", {40.0, 50.0}, 5.0));
+    SupervisorHarness h({}, s);
+    h.planAndStart();
+    h.insertTo(20.0);
+    const SupervisorActions asked =
+        h.command(OperatorCommand::correctTip({{40.0, 25.0}, degToRad(90.0)}));
+    h.plans(failure(first<action::RequestPlan>(asked)->request.id, "no path"));
+    const SupervisorActions at_gap = h.insertTo(37.5);
+    const auto* retry = first<action::RequestPlan>(at_gap);
+    ASSERT_NE(retry, nullptr);
+    h.plans(failure(retry->request.id, "no path"));
+    ASSERT_EQ(h.supervisor.phase(), RunPhase::Stopped);
+
+    const SupervisorActions resumed = h.command(OperatorCommand::of(OperatorCommand::Kind::Resume));
+    EXPECT_EQ(h.supervisor.phase(), RunPhase::Inserting);
+    const SupervisorActions next = h.insertTo(37.5);
+    const auto* again = first<action::RequestPlan>(resumed);
+    if (again == nullptr) {
+        again = first<action::RequestPlan>(next);
+    }
+    ASSERT_NE(again, nullptr) << "the guard asks for one more replan before going on";
+    const SupervisorActions stopped = h.plans(failure(again->request.id, "no path"));
+    EXPECT_EQ(h.supervisor.phase(), RunPhase::Stopped);
+    EXPECT_EQ(count<action::HoldMotion>(stopped), 1);
 }
 
 TEST(SupervisorStalePlanGuard, AReplanThatFindsAWayEndsTheWatch) {
