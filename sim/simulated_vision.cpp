@@ -54,7 +54,7 @@ FrameObservation SimulatedVision::observe(const std::vector<Eigen::Vector2d>& ne
         const vision::CameraFrame frame =
             camera_->render(*scene_, exposure.capture_t_s, exposure.index);
         rectifier_->rectify(frame.image, rectified_);
-        const std::optional<vision::TelemetryPoint> then = history_.at(exposure.capture_t_s);
+        const std::optional<TelemetryPoint> then = history_.at(exposure.capture_t_s);
         const double depth_then = then ? then->depth_mm : depth_mm;
         vision::InsertionPrior prior;
         prior.depth_increment_mm = depth_then - last_depth_mm_;

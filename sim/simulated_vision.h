@@ -12,7 +12,7 @@
 #include "core/geometry/configuration.h"
 #include "core/geometry/shapes.h"
 #include "core/procedure/supervisor_io.h"
-#include "core/vision/telemetry_history.h"
+#include "core/common/telemetry_history.h"
 #include "sim/closed_loop_simulation.h"
 
 namespace needlesteer::camera {
@@ -77,7 +77,7 @@ class SimulatedVision {
         std::vector<Eigen::Vector2d> needle_mm;
     };
     std::deque<Exposure> in_flight_;
-    vision::TelemetryHistory history_{8192};
+    TelemetryHistory history_{8192};
 };
 
 }  // namespace needlesteer::sim

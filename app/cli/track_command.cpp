@@ -24,7 +24,7 @@
 #include "core/vision/calibration_file.h"
 #include "core/vision/latency_compensation.h"
 #include "core/vision/plane_rectification.h"
-#include "core/vision/telemetry_history.h"
+#include "core/common/telemetry_history.h"
 #include "core/vision/tip_tracker.h"
 #include "hw/camera/recorded_camera.h"
 
@@ -184,7 +184,7 @@ int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostre
         tracker.addReferenceFrame(rectified);
     }
     // The robot's depth by time, as a live rig records it: here the constant speed prior.
-    vision::TelemetryHistory history(1024);
+    TelemetryHistory history(1024);
     bool first = true;
     double first_capture = 0.0;
     double previous_depth = 0.0;

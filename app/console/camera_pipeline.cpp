@@ -1,5 +1,7 @@
 #include "app/console/camera_pipeline.h"
 
+#include <chrono>
+
 #include <QMetaObject>
 
 namespace needlesteer::console {
@@ -11,7 +13,7 @@ CameraPipeline::CameraPipeline(const CameraSettings& settings,
     qRegisterMetaType<vision::CameraCalibration>("needlesteer::vision::CameraCalibration");
     qRegisterMetaType<cv::Mat>("cv::Mat");
     thread_.setObjectName(QStringLiteral("camera"));
-    worker_ = new CameraWorker(settings, std::move(world), prior_);
+    worker_ = new CameraWorker(settings, std::move(world), prior_, reported_depths_);
     in_flight_ = worker_->framesInFlight();
     raw_in_flight_ = worker_->rawFramesInFlight();
     worker_->moveToThread(&thread_);
@@ -44,7 +46,25 @@ void CameraPipeline::open(const Scenario& scenario) {
         worker_, [w = worker_, scenario] { w->open(scenario); }, Qt::QueuedConnection);
 }
 
+namespace {
+
+double steadyNowS() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+}
+
+}  // namespace
+
+void CameraPipeline::publishPrior(const TrackingPrior& prior) {
+    if (prior.inserting) {
+        reported_depths_->record({steadyNowS(), prior.depth_mm, 0.0, 1.0});
+    }
+    prior_->publish(prior);
+}
+
 void CameraPipeline::beginInsertion(const Configuration& entry, double kappa_max_per_mm) {
+    // A new insertion starts from depth 0: frames exposed from now on are not the last one's.
+    reported_depths_->record({steadyNowS(), 0.0, 0.0, 1.0});
     prior_->publish(TrackingPrior{});
     QMetaObject::invokeMethod(
         worker_,

@@ -30,7 +30,9 @@ class CameraPipeline : public QObject {
     void setRawFramesWanted(bool wanted);
     void injectFrozenCamera(bool frozen);  // fault injection (tests)
     // The insertion model's prediction, read by the tracker at its next frame (lock-free).
-    void publishPrior(const TrackingPrior& prior) { prior_->publish(prior); }
+    // The depth also goes into the history of reported depths by arrival time, the prior at a
+    // frame's capture for rigs without a simulated feed.
+    void publishPrior(const TrackingPrior& prior);
 
     bool isOpen() const { return open_; }
     const std::optional<vision::CameraCalibration>& calibration() const { return calibration_; }
@@ -52,6 +54,8 @@ class CameraPipeline : public QObject {
     CameraWorker* worker_ = nullptr;  // lives in thread_, deleted when it finishes
     std::shared_ptr<LatestValue<TrackingPrior>> prior_ =
         std::make_shared<LatestValue<TrackingPrior>>();
+    // Written by the GUI thread only (publishPrior, beginInsertion), read by the camera thread.
+    std::shared_ptr<TelemetryHistory> reported_depths_ = std::make_shared<TelemetryHistory>(2048);
     std::shared_ptr<std::atomic<int>> in_flight_;
     std::shared_ptr<std::atomic<int>> raw_in_flight_;
     bool open_ = false;

@@ -1,6 +1,7 @@
 #include "app/console/camera_worker.h"
 
 #include <chrono>
+#include <cmath>
 #include <exception>
 
 #include "core/vision/calibration_file.h"
@@ -33,10 +34,12 @@ std::string cameraSpec(const CameraSettings& s) {
 }  // namespace
 
 CameraWorker::CameraWorker(CameraSettings settings, std::shared_ptr<SimulatedWorldHub> world,
-                           std::shared_ptr<LatestValue<TrackingPrior>> prior)
+                           std::shared_ptr<LatestValue<TrackingPrior>> prior,
+                           std::shared_ptr<const TelemetryHistory> reported_depths)
     : settings_(std::move(settings)),
       world_(std::move(world)),
       prior_(std::move(prior)),
+      reported_depths_(std::move(reported_depths)),
       timer_(this) {
     timer_.setSingleShot(true);
     connect(&timer_, &QTimer::timeout, this, &CameraWorker::grabNext);
@@ -62,6 +65,7 @@ bool CameraWorker::openSource(const Scenario& scenario, QString& what, QString& 
     camera::CameraOpenOptions options;
     options.image_size = {settings_.width, settings_.height};
     options.fps = settings_.fps;
+    options.device_latency_ms = settings_.latency_ms;
     try {
         if (settings_.source == CameraSource::Simulated) {
             const std::uint64_t seed = scenario.simulation ? scenario.simulation->seed : 1;
@@ -84,6 +88,10 @@ bool CameraWorker::openSource(const Scenario& scenario, QString& what, QString& 
         return false;
     }
     simulated_ = dynamic_cast<camera::SimulatedCamera*>(source_.get());
+    if (simulated_ != nullptr) {
+        // Each exposure films the needle of its instant, not of the frame's delivery.
+        simulated_->setExposureHook([this] { feedSimulatedNeedle(); });
+    }
 
     try {
         if (!settings_.calibration_file.empty()) {
@@ -201,6 +209,9 @@ void CameraWorker::feedSimulatedNeedle() {
         last_report_ = ControllerReport{};
         needle_.clear();
         simulated_->setNeedle(needle_);
+        if (feed_ && feed_->camera_latency_ms && !settings_.simulated) {
+            simulated_->setLatencyMs(*feed_->camera_latency_ms);  // this insertion's draw
+        }
     }
     if (feed_ && feed_->drainNeedle(needle_)) {
         simulated_->setNeedle(needle_);
@@ -229,7 +240,7 @@ void CameraWorker::grabNext() {
         return;
     }
     if (!frozen_) {
-        process(grab.frame.image, grab.frame.t_s, grab.frame.index);
+        process(grab.frame);
     }
     // A live device or the simulated camera blocks in grab() until its next frame; a
     // recording is paced here at its frame rate.
@@ -237,27 +248,10 @@ void CameraWorker::grabNext() {
     timer_.start(paced_by_source ? 0 : static_cast<int>(1000.0 / source_->framesPerSecond()));
 }
 
-void CameraWorker::process(const cv::Mat& image, double t_s, qint64 index) {
-    if (raw_wanted_ && raw_in_flight_->load(std::memory_order_acquire) < 1) {
-        raw_in_flight_->fetch_add(1, std::memory_order_acq_rel);
-        emit rawFrameReady(image.clone());  // the wizard shows the latest; a slow GUI skips
-    }
-    if (!rectifier_) {
-        return;
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    ProcessedFrame out;
-    rectifier_->rectify(image, out.rectified);  // a fresh Mat per frame: handed over whole
-    out.px_per_mm = calibration_->px_per_mm;
-    out.capture_t_s = t_s;
-    out.index = index;
-
-    if (auto fresh = prior_->readIfNew(prior_seen_)) {
-        last_prior_ = *fresh;
-    }
-    // On the simulated rig the control loop reports its depth and duty cycle directly, so
-    // the prior is that of the capture instant; elsewhere the GUI's (a frame period late).
-    if (feed_ && last_prior_.inserting) {
+void CameraWorker::priorAtCapture(double steady_s) {
+    // On the simulated rig the control loop reports its depth and duty cycle directly;
+    // elsewhere the GUI's telemetry is the prior.
+    if (feed_) {
         if (auto report = feed_->controller.readIfNew(report_seen_)) {
             last_report_ = *report;
         }
@@ -266,6 +260,45 @@ void CameraWorker::process(const cv::Mat& image, double t_s, qint64 index) {
             last_prior_.curvature_per_mm =
                 kappa_max_per_mm_ * (1.0 - last_report_.dc_reference) * last_report_.direction;
         }
+    }
+    if (!std::isfinite(steady_s)) {
+        return;  // a recording: no capture instant on the robot's clock
+    }
+    // The frame was exposed its latency ago: the depth (and, on the simulated rig, the duty
+    // cycle, (2)) the robot had then.
+    if (feed_) {
+        if (const auto then = feed_->history.at(steady_s)) {
+            last_prior_.depth_mm = then->depth_mm;
+            last_prior_.curvature_per_mm =
+                kappa_max_per_mm_ * (1.0 - then->duty_cycle) * then->direction;
+        }
+    } else if (reported_depths_) {
+        if (const auto then = reported_depths_->at(steady_s)) {
+            last_prior_.depth_mm = then->depth_mm;
+        }
+    }
+}
+
+void CameraWorker::process(const vision::CameraFrame& frame) {
+    if (raw_wanted_ && raw_in_flight_->load(std::memory_order_acquire) < 1) {
+        raw_in_flight_->fetch_add(1, std::memory_order_acq_rel);
+        emit rawFrameReady(frame.image.clone());  // the wizard shows the latest; a slow GUI skips
+    }
+    if (!rectifier_) {
+        return;
+    }
+    const auto t0 = std::chrono::steady_clock::now();
+    ProcessedFrame out;
+    rectifier_->rectify(frame.image, out.rectified);  // a fresh Mat per frame: handed over whole
+    out.px_per_mm = calibration_->px_per_mm;
+    out.capture_t_s = frame.t_s;
+    out.index = frame.index;
+
+    if (auto fresh = prior_->readIfNew(prior_seen_)) {
+        last_prior_ = *fresh;
+    }
+    if (last_prior_.inserting) {
+        priorAtCapture(frame.steady_s);
     }
     if (!last_prior_.inserting) {
         empty_phantom_ = out.rectified;  // shared, never written again

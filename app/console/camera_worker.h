@@ -11,8 +11,10 @@
 #include <QTimer>
 #include <opencv2/core.hpp>
 
+#include "core/common/telemetry_history.h"
 #include "core/scenario/scenario.h"
 #include "core/vision/camera_calibration.h"
+#include "core/vision/camera_frame.h"
 #include "hw/config/rig_config.h"
 #include "hw/rt/spsc_channel.h"
 #include "hw/simulated/simulated_world.h"
@@ -43,8 +45,9 @@ struct ProcessedFrame {
     double capture_t_s = 0.0;  // the camera's clock
     qint64 index = 0;
     double processing_ms = 0.0;  // rectification + tracking
-    // The insertion depth the robot reported when the frame was processed (the tracker's
-    // prior): where a tracked tip belongs on the insertion, whatever the delivery delay.
+    // The insertion depth the robot had at the frame's capture (the tracker's prior, from the
+    // telemetry history): where a tracked tip belongs on the insertion; the supervisor carries
+    // it forward to the depth at the frame's arrival.
     double depth_mm = 0.0;
     // The tracker's answer for this frame (only during an insertion).
     bool tracked = false;
@@ -72,8 +75,11 @@ class CameraWorker : public QObject {
     // The rectified view shows the workspace and the phantom's rim around it.
     static constexpr double kViewMarginMm = 12.0;
 
+    // `reported_depths`: the depths the GUI received from the rig, by arrival time on
+    // steady_clock (written by the GUI thread only), for rigs without a simulated feed.
     CameraWorker(CameraSettings settings, std::shared_ptr<SimulatedWorldHub> world,
-                 std::shared_ptr<LatestValue<TrackingPrior>> prior);
+                 std::shared_ptr<LatestValue<TrackingPrior>> prior,
+                 std::shared_ptr<const TelemetryHistory> reported_depths);
     ~CameraWorker() override;
 
     // GUI side: frames handed over and not yet taken by the GUI.
@@ -110,11 +116,15 @@ class CameraWorker : public QObject {
     void grabNext();
     bool openSource(const Scenario& scenario, QString& what, QString& todo);
     void feedSimulatedNeedle();
-    void process(const cv::Mat& image, double t_s, qint64 index);
+    void process(const vision::CameraFrame& frame);
+    // The tracker's prior at the frame's capture instant (the telemetry history), or the
+    // latest when the frame's source has no capture instant.
+    void priorAtCapture(double steady_s);
 
     CameraSettings settings_;
     std::shared_ptr<SimulatedWorldHub> world_;
     std::shared_ptr<LatestValue<TrackingPrior>> prior_;
+    std::shared_ptr<const TelemetryHistory> reported_depths_;
     std::shared_ptr<std::atomic<int>> in_flight_ = std::make_shared<std::atomic<int>>(0);
     std::shared_ptr<std::atomic<int>> raw_in_flight_ = std::make_shared<std::atomic<int>>(0);
     std::unique_ptr<camera::CameraSource> source_;

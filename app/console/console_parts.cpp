@@ -36,8 +36,14 @@ ProcedureController::RigFactory simulatedRigs(std::shared_ptr<const RigConfig> c
             options.loop.warn = [](const std::string&) {};  // shown by the loop statistics
             const Scenario world =
                 drawSimulation(scenario, scenario.simulation->seed + (*insertions)++);
-            return std::make_unique<LocalRig>(simulatedRigFactory(world, *config, hub->renew()),
-                                              options);
+            // The camera films this insertion's world too: its drawn latency goes with the
+            // feed (the rig's own camera.simulated, when set, keeps its latency).
+            std::optional<double> latency_ms;
+            if (world.simulation->camera) {
+                latency_ms = world.simulation->camera->latency_ms;
+            }
+            return std::make_unique<LocalRig>(
+                simulatedRigFactory(world, *config, hub->renew(latency_ms)), options);
         } catch (const std::exception& e) {
             error = e.what();
             return nullptr;

@@ -3,7 +3,7 @@
 #include <optional>
 
 #include "core/geometry/configuration.h"
-#include "core/vision/telemetry_history.h"
+#include "core/common/telemetry_history.h"
 
 // A tip the camera saw at a frame's capture time, carried forward to now along the
 // insertion model (the unicycle of section II: the tip advances by the depth the robot

@@ -31,8 +31,8 @@ std::unique_ptr<CameraSource> openCamera(const std::string& spec,
         case CameraKind::Simulated:
             return std::make_unique<SimulatedCamera>(options.simulated, options.simulated_scene);
         case CameraKind::Device:
-            return std::make_unique<DeviceCamera>(
-                DeviceCameraRequest{spec, options.image_size, options.fps});
+            return std::make_unique<DeviceCamera>(DeviceCameraRequest{
+                spec, options.image_size, options.fps, options.device_latency_ms});
         case CameraKind::Recording:
             return std::make_unique<RecordedCamera>(spec, options.fps);
     }

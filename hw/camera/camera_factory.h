@@ -15,6 +15,7 @@ namespace needlesteer::camera {
 struct CameraOpenOptions {
     cv::Size image_size{1280, 720};  // requested of a live device
     double fps = 30.0;               // requested of a live device; dates an image sequence
+    double device_latency_ms = 0.0;  // a live device's exposure-to-delivery delay
     SimulatedCameraConfig simulated;
     PhantomScene simulated_scene;
 };

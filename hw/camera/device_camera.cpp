@@ -79,8 +79,13 @@ GrabResult DeviceCamera::grab() {
         return result;
     }
     result.status = GrabStatus::Frame;
-    result.frame.t_s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    // V4L2 hands over a frame when it is complete: its exposure was the configured latency
+    // before its arrival.
+    const auto exposure = std::chrono::steady_clock::now() -
+                          std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                              std::chrono::duration<double, std::milli>(request_.latency_ms));
+    result.frame.t_s = std::chrono::duration<double>(exposure - start_).count();
+    result.frame.steady_s = std::chrono::duration<double>(exposure.time_since_epoch()).count();
     result.frame.index = next_index_++;
     return result;
 }

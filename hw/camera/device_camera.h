@@ -15,6 +15,7 @@ struct DeviceCameraRequest {
     std::string device = "0";  // index or /dev/video path
     cv::Size image_size{1280, 720};
     double fps = 30.0;
+    double latency_ms = 0.0;  // exposure to delivery: subtracted from the arrival time
 };
 
 class DeviceCamera final : public CameraSource {

@@ -198,6 +198,7 @@ void readCamera(const Json& j, const std::string& source, CameraSettings& c) {
     c.width = r.integer("width", c.width, 160, 7680);
     c.height = r.integer("height", c.height, 120, 4320);
     c.fps = r.number("fps", c.fps, 1.0, 240.0);
+    c.latency_ms = r.number("latency_ms", c.latency_ms, 0.0, 2000.0);
     c.calibration_file = r.string("calibration_file", c.calibration_file);
     c.tip_tracking = static_cast<TipTracking>(
         r.choice("tip_tracking", static_cast<std::size_t>(c.tip_tracking), kTrackings));
@@ -388,6 +389,7 @@ std::string writeRigConfig(const RigConfig& c) {
         {"width", c.camera.width},
         {"height", c.camera.height},
         {"fps", c.camera.fps},
+        {"latency_ms", c.camera.latency_ms},
         {"calibration_file", c.camera.calibration_file},
         {"tip_tracking", kTrackings[static_cast<std::size_t>(c.camera.tip_tracking)]},
         {"stall_policy", kStallPolicies[static_cast<std::size_t>(c.camera.stall_policy)]}};

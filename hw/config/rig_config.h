@@ -30,6 +30,10 @@ struct CameraSettings {
     int width = 1280;
     int height = 720;
     double fps = 30.0;
+    // A live device's exposure-to-delivery delay (measure it: film a millisecond clock shown
+    // on the screen, docs/vision.md): a frame's capture instant is its arrival minus this, so
+    // the tracker's prior is the robot's depth at the exposure. 0: not compensated.
+    double latency_ms = 0.0;
     std::string calibration_file;  // empty: the simulated camera's own calibration
     TipTracking tip_tracking = TipTracking::Manual;
     // No frame for 1 s during an insertion: pause it, or go on on the model with a warning.

@@ -1,6 +1,7 @@
 #include "hw/simulated/simulated_rig_factory.h"
 
 #include <algorithm>
+#include <chrono>
 #include <sstream>
 #include <stdexcept>
 
@@ -37,6 +38,11 @@ class WorldTap : public CycleObserver {
         report.direction = sample.direction;
         report.inserting = true;
         feed_->controller.publish(report);
+        const double now_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                .count();
+        feed_->history.record({now_s, sample.insertion_depth_mm, sample.dc_reference,
+                               static_cast<double>(sample.direction)});
         // The polyline grows by a point every 0.25 mm; send what is new (or where it was
         // pulled back to).
         const auto& polyline = rig_.needlePolyline();

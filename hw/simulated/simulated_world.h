@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "core/common/telemetry_history.h"
 #include "hw/rt/spsc_channel.h"
 
 namespace needlesteer {
@@ -41,8 +43,19 @@ struct NeedlePoint {
 };
 
 struct SimulatedWorldFeed {
+    SimulatedWorldFeed() = default;
+    explicit SimulatedWorldFeed(std::optional<double> camera_latency_ms_in)
+        : camera_latency_ms(camera_latency_ms_in) {}
+
     LatestValue<TruthSnapshot> truth;
     LatestValue<ControllerReport> controller;
+    // The controller's reports by time, on std::chrono::steady_clock (the camera frames'
+    // capture clock): the tracker's prior at a frame's exposure, 50-150 ms before it arrives.
+    // Written by the control thread after every cycle; 4096 cycles keep 4 s at 1 kHz.
+    TelemetryHistory history{4096};
+    // The camera latency this insertion's world drew (`camera.latency_ms` of the scenario's
+    // simulation block, drawn per insertion); empty: the camera's own.
+    const std::optional<double> camera_latency_ms;
     SpscChannel<NeedlePoint, 8192> needle;  // consumer: the camera thread
     std::atomic<std::uint64_t> cycles{0};   // control cycles run so far
 
@@ -68,8 +81,8 @@ class SimulatedWorldHub {
         std::lock_guard<std::mutex> lock(mutex_);
         return feed_;
     }
-    std::shared_ptr<SimulatedWorldFeed> renew() {
-        auto feed = std::make_shared<SimulatedWorldFeed>();
+    std::shared_ptr<SimulatedWorldFeed> renew(std::optional<double> camera_latency_ms = {}) {
+        auto feed = std::make_shared<SimulatedWorldFeed>(camera_latency_ms);
         std::lock_guard<std::mutex> lock(mutex_);
         feed_ = feed;
         return feed;

@@ -57,6 +57,7 @@ TEST(RigConfig, WritingThenReadingGivesTheSameConfiguration) {
     c.camera.source = CameraSource::Device;
     c.camera.device = "/dev/video2";
     c.camera.fps = 24.5;
+    c.camera.latency_ms = 95.0;
     c.camera.tip_tracking = TipTracking::Automatic;
     c.robot.backend = RobotBackend::Remote;
     c.robot.controller_address = "10.0.0.7:18944";
@@ -74,6 +75,7 @@ TEST(RigConfig, WritingThenReadingGivesTheSameConfiguration) {
     const RigConfig back = parseRigConfig(text, "round-trip");
     EXPECT_EQ(writeRigConfig(back), text);
     EXPECT_EQ(back.camera.device, "/dev/video2");
+    EXPECT_DOUBLE_EQ(back.camera.latency_ms, 95.0);
     EXPECT_EQ(back.robot.controller_token_file, "/etc/needlesteer/token");
     EXPECT_EQ(back.needle_holder.translation_mm[2], 101.25);
     EXPECT_EQ(back.insertion_pid.tilt.ki, 56.25);
@@ -87,6 +89,8 @@ TEST(RigConfig, EveryErrorNamesItsKeyPath) {
     EXPECT_EQ(errorPath("{" + f + R"(, "camra": {}})"), "camra");
     EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"fps": "30"}})"), "camera.fps");
     EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"fps": 0}})"), "camera.fps");
+    EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"latency_ms": -1}})"), "camera.latency_ms");
+    EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"latency_ms": 1e308}})"), "camera.latency_ms");
     EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"width": 1280.5}})"), "camera.width");
     EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"source": "webcam"}})"), "camera.source");
     EXPECT_EQ(errorPath("{" + f + R"(, "camera": {"source": "video_file"}})"), "camera.video_file");

@@ -1,6 +1,8 @@
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <QElapsedTimer>
@@ -98,7 +100,25 @@ TEST_F(TrackingInsertionTest, AutomaticTrackingBringsTheNeedleToTheTarget) {
     open(true);
     QSignalSpy saved(window->procedure(), &ProcedureController::sessionSaved);
     ASSERT_TRUE(window->action("tracking")->isChecked());
+    // Each tracked frame is tagged with the robot's depth at its exposure, which the camera
+    // latency (50-150 ms of the wall clock, drawn per insertion, x10 simulated time) puts
+    // behind the depth the robot has when the frame arrives.
+    std::vector<double> lags_mm;
+    QObject::connect(window->camera(), &CameraPipeline::frameReady, window.get(),
+                     [&](const ProcessedFrame& frame) {
+                         const auto& latest = window->procedure()->supervisor().latestSample();
+                         if (frame.tip_found && latest && frame.depth_mm > 5.0) {
+                             lags_mm.push_back(latest->insertion_depth_mm - frame.depth_mm);
+                         }
+                     });
     insertToTheEnd();
+    ASSERT_GT(lags_mm.size(), 50u);
+    std::nth_element(lags_mm.begin(), lags_mm.begin() + lags_mm.size() / 2, lags_mm.end());
+    const double median_lag_mm = lags_mm[lags_mm.size() / 2];
+    std::printf("median depth lag of a tracked frame at arrival: %.2f mm\n", median_lag_mm);
+    // At least 50 ms x 10 of insertion behind (the tissue is entered at about 1 mm/s or
+    // more): a prior taken at arrival would have no lag.
+    EXPECT_GT(median_lag_mm, 0.2);
     const double error = finalErrorOnTheImage();
     std::printf("tracking: final error %.2f mm, %d tracked frames, %d replans\n", error,
                 window->procedure()->trackedFrames(), window->procedure()->replans());

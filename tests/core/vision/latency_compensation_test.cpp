@@ -5,7 +5,7 @@
 #include <thread>
 
 #include "core/common/angles.h"
-#include "core/vision/telemetry_history.h"
+#include "core/common/telemetry_history.h"
 
 // Latency compensation: a frame is exposed 50-150 ms before it reaches the tracker; the
 // robot's depth at the capture time comes from the telemetry history, and the tip seen

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <vector>
 
 #include "core/vision/plane_rectification.h"
 #include "core/vision/tip_tracker.h"
@@ -204,6 +207,47 @@ TEST(WebcamAccuracy, FramesArriveTheirLatencyAfterTheirExposure) {
             std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         EXPECT_GE(waited, g.frame.t_s + 0.1 - 0.002);
     }
+}
+
+// A real-time frame shows the world of its exposure: the exposure hook (where the console
+// hands the camera the needle of that instant) runs at the frame's capture instant, and the
+// frame arrives its latency later, so frames are exposed while earlier ones are in flight.
+TEST(WebcamAccuracy, RealTimeFramesAreExposedBeforeTheyArrive) {
+    SimulatedCameraConfig config;
+    config.real_time = true;
+    config.webcam.latency_ms = 100.0;
+    config.webcam.latency_jitter_ms = 0.0;
+    config.camera.image_size = {320, 180};
+    SimulatedCamera camera(config, PhantomScene{});
+    std::vector<double> exposures_s;  // steady_clock, when the hook ran
+    camera.setExposureHook([&] {
+        exposures_s.push_back(
+            std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                .count());
+    });
+    for (int k = 0; k < 6; ++k) {
+        const GrabResult g = camera.grab();
+        ASSERT_TRUE(g.ok());
+        const double arrived_s =
+            std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+                .count();
+        ASSERT_TRUE(std::isfinite(g.frame.steady_s));
+        // Exposed 100 ms before it arrived, at an instant the hook ran (to scheduling slack).
+        EXPECT_GE(arrived_s - g.frame.steady_s, 0.100 - 0.002);
+        double nearest = 1e9;
+        for (double e : exposures_s) {
+            nearest = std::min(nearest, std::abs(e - g.frame.steady_s));
+        }
+        EXPECT_LT(nearest, 0.02) << "frame " << g.frame.index;
+        // 100 ms of latency at 30 fps: the frames of the next 100 ms were exposed already
+        // (three of them, unless the machine was too slow to render them all).
+        EXPECT_GE(exposures_s.size(), static_cast<std::size_t>(k + 2));
+    }
+    // A new mean latency takes effect from the next exposure on.
+    camera.setLatencyMs(40.0);
+    EXPECT_NEAR(camera.latencyOf(1000), 0.040, 1e-12);
+    camera.setLatencyMs(std::nan(""));  // refused: the last one stays
+    EXPECT_NEAR(camera.latencyOf(1000), 0.040, 1e-12);
 }
 
 }  // namespace

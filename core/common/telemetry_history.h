@@ -13,7 +13,7 @@
 // one thread (the control loop or whoever publishes the telemetry) and read by others (the
 // camera thread) without locks: each slot is a seqlock, so a reader never sees a sample
 // half written and simply misses one overwritten under it.
-namespace needlesteer::vision {
+namespace needlesteer {
 
 struct TelemetryPoint {
     double t_s = 0.0;         // on the camera frames' clock
@@ -56,4 +56,4 @@ class TelemetryHistory {
     double newest_t_ = -1e300;             // writer's own
 };
 
-}  // namespace needlesteer::vision
+}  // namespace needlesteer

@@ -1,9 +1,9 @@
-#include "core/vision/telemetry_history.h"
+#include "core/common/telemetry_history.h"
 
 #include <algorithm>
 #include <cmath>
 
-namespace needlesteer::vision {
+namespace needlesteer {
 
 TelemetryHistory::TelemetryHistory(std::size_t capacity)
     : capacity_(std::max<std::size_t>(capacity, 2)), slots_(new Slot[capacity_]) {}
@@ -100,4 +100,4 @@ std::optional<TelemetryPoint> TelemetryHistory::at(double t_s) const {
     return p;
 }
 
-}  // namespace needlesteer::vision
+}  // namespace needlesteer
