@@ -8,11 +8,11 @@
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
 
+#include "core/common/telemetry_history.h"
 #include "core/control/telemetry.h"
 #include "core/geometry/configuration.h"
 #include "core/geometry/shapes.h"
 #include "core/procedure/supervisor_io.h"
-#include "core/common/telemetry_history.h"
 #include "sim/closed_loop_simulation.h"
 
 namespace needlesteer::camera {

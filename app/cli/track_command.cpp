@@ -21,10 +21,10 @@
 #include "app/args/arguments.h"
 #include "core/common/angles.h"
 
+#include "core/common/telemetry_history.h"
 #include "core/vision/calibration_file.h"
 #include "core/vision/latency_compensation.h"
 #include "core/vision/plane_rectification.h"
-#include "core/common/telemetry_history.h"
 #include "core/vision/tip_tracker.h"
 #include "hw/camera/recorded_camera.h"
 

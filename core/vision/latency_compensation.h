@@ -2,8 +2,8 @@
 
 #include <optional>
 
-#include "core/geometry/configuration.h"
 #include "core/common/telemetry_history.h"
+#include "core/geometry/configuration.h"
 
 // A tip the camera saw at a frame's capture time, carried forward to now along the
 // insertion model (the unicycle of section II: the tip advances by the depth the robot
