@@ -5,8 +5,11 @@
 
 #include <gtest/gtest.h>
 #include <QAbstractButton>
+#include <QApplication>
+#include <QImage>
 #include <QSignalSpy>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTest>
 
 #include "app/console/main_window.h"
@@ -16,6 +19,7 @@
 #include "widgets/calibration/curvature_page.h"
 #include "widgets/calibration/rectification_page.h"
 #include "widgets/calibration/save_page.h"
+#include "widgets/common/console_style.h"
 
 // The calibration wizard walked end to end on the simulated rig, as an operator would: show
 // the chessboard, capture a view, check the rectification, run five pure insertions for the
@@ -29,6 +33,9 @@ class CalibrationWizardTest : public ::testing::Test {
   protected:
     void SetUp() override {
         QStandardPaths::setTestModeEnabled(true);
+        // The console's look, as app/main.cpp sets it: the wizard is judged as the operator
+        // sees it.
+        widgets::applyConsoleStyle(*qApp);
         window = std::make_unique<MainWindow>(composeConsole(RigConfig{}, QString()));
         window->resize(1400, 900);
         window->show();
@@ -142,6 +149,17 @@ TEST_F(CalibrationWizardTest, WalksFromTheChessboardToASavedCalibrationInForce) 
     EXPECT_NEAR(kappa, 0.0035, 0.03 * 0.0035);  // within 3%
     EXPECT_EQ(wizard->draft().curvature->used, 5);
     picture(wizard, "calibration-wizard-curvature.png");
+    // The dark theme holds in the wizard: the results table is drawn dark with light text
+    // (a white table on the dark console blinds in a dimmed lab).
+    {
+        auto* table = curvature->findChild<QTableWidget*>();
+        ASSERT_NE(table, nullptr);
+        const QImage shot = wizard->grab().toImage();
+        const QPoint inside = table->viewport()->mapTo(
+            wizard, QPoint(table->viewport()->width() - 8, table->viewport()->height() - 8));
+        EXPECT_LT(QColor(shot.pixel(inside)).lightness(), 80);
+        EXPECT_GT(table->palette().color(QPalette::Text).lightness(), 180);
+    }
     QTest::mouseClick(next(wizard), Qt::LeftButton);
 
     ASSERT_EQ(wizard->currentId(), widgets::CalibrationWizard::kSavePage);
