@@ -293,6 +293,11 @@ SimulationResult ClosedLoop::run() {
             stop_requested_ = true;
             pending_commands_.push_back(OperatorCommand::of(OperatorCommand::Kind::Stop));
         }
+        if (!stop_requested_ && options_.interrupt != nullptr &&
+            options_.interrupt->load(std::memory_order_relaxed)) {
+            stop_requested_ = interrupted_ = true;
+            pending_commands_.push_back(OperatorCommand::of(OperatorCommand::Kind::Stop));
+        }
         if (t_ + 1e-12 >= next_step_t) {
             next_step_t += step_period;
             std::vector<OperatorCommand> commands;

@@ -70,6 +70,7 @@ class ClosedLoop {
     std::vector<OperatorCommand> pending_commands_;
     std::vector<FrameObservation> pending_frames_;
     bool stop_requested_ = false;
+    bool interrupted_ = false;  // the stop came from SimulationOptions::interrupt
     std::uint64_t shown_plan_ = 0;
 
     double t_ = 0.0;

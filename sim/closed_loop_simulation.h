@@ -1,5 +1,6 @@
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -66,6 +67,9 @@ struct SimulationOptions {
     // asked). 0 models a planner faster than the procedure's step.
     double planner_latency_s = 0.0;
     bool realtime = false;  // pace the loop to the wall clock
+    // Set by the caller (a signal handler: Ctrl+C) to end the run as the operator's Stop
+    // does: the needle held, the session closed with the reason "stopped: interrupted".
+    const std::atomic<bool>* interrupt = nullptr;
     // A hard stop, reported, should the insertion never end. Generous: at small duty cycles
     // (3) makes the insertion slow (nu = delta_s DC / T_rot), an hour for a 120 mm arc near
     // kappa_max.

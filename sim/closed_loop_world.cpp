@@ -120,6 +120,9 @@ std::string ClosedLoop::endReason() const {
             return "fault: " + (faults != 0 ? faultNames(faults) : last_fault);
         }
         case RunPhase::Stopped:
+            if (interrupted_) {
+                return "stopped: interrupted";
+            }
             return stop_requested_ ? "stopped: operator"
                                    : "stopped: no collision-free path from the tip";
         case RunPhase::Paused:

@@ -153,6 +153,15 @@ add_test(NAME cli/review_without_display_exits_2 COMMAND sh -c
     $<TARGET_FILE:needlesteer> ${PROJECT_SOURCE_DIR}/resources/scenarios/paper-single-arc.json)
 set_tests_properties(cli/review_without_display_exits_2 PROPERTIES LABELS cli TIMEOUT 120)
 
+# `needlesteer simulate --realtime --record` killed mid-run: SIGKILL leaves a readable session,
+# "interrupted", with the telemetry committed up to its last batch; SIGTERM (and Ctrl+C) ends
+# the run as the operator's Stop, holds the needle, closes the session ("complete", its reason
+# "stopped: interrupted") and exits 143 naming the signal.
+add_test(NAME cli/simulate_realtime_record_killed COMMAND sh -c
+    "for d in killed_kill killed_term; do rm -rf $d; done; \"$0\" simulate \"$1\" --feedback tracking --realtime --record killed_kill >/dev/null 2>&1 & p=$!; i=0; until ls killed_kill/*.nsession.sqlite >/dev/null 2>&1 || test $i -ge 300; do sleep 0.1; i=$((i+1)); done; sleep 3; kill -KILL $p; wait $p; test $? -eq 137 || exit 11; \"$0\" sessions killed_kill --json >killed_kill.json || exit 12; grep -q '\"state\":\"interrupted\"' killed_kill.json || exit 13; n=$(sed 's/.*\"telemetry_samples\":\\([0-9]*\\).*/\\1/' killed_kill.json); test $n -gt 1000 || exit 14; \"$0\" simulate \"$1\" --feedback tracking --realtime --record killed_term --runs 2 >killed_term.out 2>killed_term.err & p=$!; i=0; until ls killed_term/*.nsession.sqlite >/dev/null 2>&1 || test $i -ge 300; do sleep 0.1; i=$((i+1)); done; sleep 2; kill -TERM $p; wait $p; test $? -eq 143 || exit 15; grep -q 'interrupted by SIGTERM: 0 of 2 run(s) finished, 1 stopped mid-insertion' killed_term.err || exit 16; grep -q 'end stopped: interrupted' killed_term.out || exit 17; \"$0\" sessions killed_term --json >killed_term.json || exit 18; test $(wc -l <killed_term.json) -eq 1 && grep -q '\"state\":\"complete\"' killed_term.json || exit 19"
+    $<TARGET_FILE:needlesteer> ${PROJECT_SOURCE_DIR}/resources/scenarios/paper-single-arc.json)
+set_tests_properties(cli/simulate_realtime_record_killed PROPERTIES LABELS cli TIMEOUT 120)
+
 # `needlesteer soak`: a short soak through the real executable, every example and
 # feedback mode with a random fault each; it exits 1 on any run that moved while held, did not
 # zero its commands within a cycle, or left a fault out of its session. docs/safety.md "Soak"

@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "app/args/arguments.h"
+#include "app/cli/interrupt_signal.h"
 #include "app/cli/parallel_runs.h"
 #include "app/cli/result_plot.h"
 #include "app/cli/run_summary.h"
@@ -247,13 +248,16 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
     const bool progress = count > 1 && isatty(STDERR_FILENO) == 1;
     std::vector<sim::SimulationResult> results(indices.size());
     std::vector<std::string> failures(indices.size());
+    std::vector<char> finished(indices.size(), 0);
+    const InterruptSignal interrupt;
+    options.interrupt = &interrupt.flag();
     std::atomic<long> next{0};
     std::atomic<long> done{0};
     std::mutex progress_mutex;
     // Runs are independent and deterministic (seeded draws, planning bounded by iterations,
     // never by the clock), so running them in parallel gives the sequential results.
     auto worker = [&] {
-        for (long j = next++; j < count; j = next++) {
+        for (long j = next++; j < count && !interrupt.raised(); j = next++) {
             const long i = indices[static_cast<std::size_t>(j)];
             sim::SimulationOptions o = options;
             o.seed = options.seed + static_cast<std::uint64_t>(i);
@@ -267,6 +271,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
             }
             try {
                 results[static_cast<std::size_t>(j)] = sim::simulateInsertion(scenario, o);
+                finished[static_cast<std::size_t>(j)] = 1;
             } catch (const std::exception& e) {
                 failures[static_cast<std::size_t>(j)] = e.what();
             }
@@ -284,8 +289,12 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
     }
 
     std::vector<nlohmann::json> lines;
+    long interrupted_runs = 0;
     for (std::size_t j = 0; j < results.size(); ++j) {
         const long i = indices[j];
+        if (failures[j].empty() && !finished[j]) {
+            continue;  // never started: the signal came first
+        }
         if (!failures[j].empty()) {
             err << "simulate: run " << i << " (seed "
                 << options.seed + static_cast<std::uint64_t>(i)
@@ -305,6 +314,16 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
                 << (r.injected.empty() ? "" : ", injected " + r.injected) << ", " << r.sim_time_s
                 << " s simulated in " << r.wall_time_s << " s\n";
         }
+        interrupted_runs += r.end_reason == "stopped: interrupted" ? 1 : 0;
+    }
+    if (interrupt.raised()) {
+        // No summary, no plot: the runs that ran are above, each session closed with its
+        // reason; a partial study must not read as a whole one.
+        err << "simulate: interrupted by " << interrupt.signalName() << ": "
+            << static_cast<long>(lines.size()) - interrupted_runs << " of " << count
+            << " run(s) finished, " << interrupted_runs
+            << " stopped mid-insertion (needle held, session closed)\n";
+        return interrupt.exitCode();
     }
     if (!plot_path.empty()) {
         std::string plot_error;
