@@ -78,6 +78,10 @@ foreach(component common view plots calibration review)
 endforeach()
 needlesteer_test_folder(app gui needlesteer_app needlesteer_qt_test_main
     $<TARGET_OBJECTS:needlesteer_resources>)
+# The console with robot.backend "plugin" (tests/app/plugin_console_test.cpp).
+add_dependencies(test_app needlesteer_robot_simulated)
+target_compile_definitions(test_app PRIVATE
+    NEEDLESTEER_SIMULATED_ARM_PLUGIN="$<TARGET_FILE:needlesteer_robot_simulated>")
 # The headless closed-loop simulation (sim/, core and hw only) and the commands (app/cli,
 # the whole application): no display. Label `app`: the commands would rebuild the console
 # under the sanitizers, and the simulations' long closed loops (minutes of simulated time
@@ -98,11 +102,16 @@ if(TARGET needlesteer-controller)
     add_dependencies(test_app needlesteer-controller)  # tests/app/remote_console_test.cpp
     target_compile_definitions(test_app PRIVATE
         NEEDLESTEER_CONTROLLER_EXE="$<TARGET_FILE:needlesteer-controller>")
+    # The controller over robot plugins (tests/app_controller/plugin_controller_test.cpp).
     target_compile_definitions(test_app_controller PRIVATE
         NEEDLESTEER_CONTROLLER_EXE="$<TARGET_FILE:needlesteer-controller>"
+        NEEDLESTEER_SIMULATED_ARM_PLUGIN="$<TARGET_FILE:needlesteer_robot_simulated>"
+        NEEDLESTEER_TEST_TEMPLATE_PLUGIN="$<TARGET_FILE:test_robot_plugin_template>"
+        NEEDLESTEER_TEST_FAILING_PLUGIN="$<TARGET_FILE:test_failing_plugin>"
         NEEDLESTEER_TEST_FUTURE_ABI_PLUGIN="$<TARGET_FILE:test_future_abi_plugin>"
         NEEDLESTEER_TEST_NOT_A_PLUGIN="$<TARGET_FILE:test_not_a_plugin>")
-    add_dependencies(test_app_controller test_future_abi_plugin test_not_a_plugin)
+    add_dependencies(test_app_controller needlesteer_robot_simulated test_robot_plugin_template
+        test_failing_plugin test_future_abi_plugin test_not_a_plugin)
 endif()
 
 # The command-line surface, through the real executable.

@@ -1,6 +1,7 @@
 #include "app/controller/controller_options.h"
 
 #include "app/args/arguments.h"
+#include "core/arm/shipped_arms.h"
 #include "core/scenario/scenario_loader.h"
 #include "hw/link/token_file.h"
 #include "hw/robot/robot_plugin_loader.h"
@@ -19,6 +20,8 @@ cli::Arguments declare() {
         .option("rate", true, "control loop rate in Hz (default 1000)")
         .option("robot", true, "robot backend: simulated (default) or plugin:PATH")
         .option("plugin-options", true, "options string for the robot plugin")
+        .option("arm", true,
+                "the arm's kinematics: viper_s650 (default), viper_s650_urdf, ur5e or urdf:FILE")
         .option("scenario", true, "scenario JSON the simulated rig is built from")
         .option("log", true, "append state changes and link events to this file")
         .option("sessions", true, "record each insertion's session in this folder")
@@ -35,8 +38,8 @@ cli::Arguments declare() {
 std::string controllerUsage() {
     return "Usage: needlesteer-controller [--listen ADDR:PORT] [--token-file FILE] [--rate HZ]\n"
            "                              [--robot simulated | --robot plugin:PATH\n"
-           "                               [--plugin-options TEXT]] [--scenario FILE] [--log "
-           "FILE]\n"
+           "                               [--plugin-options TEXT]] [--arm NAME]\n"
+           "                              [--scenario FILE] [--log FILE]\n"
            "                              [--sessions DIR | --no-record]\n"
            "                              [--no-realtime-priority] [--no-memory-lock]\n"
            "\n"
@@ -103,6 +106,22 @@ ControllerOptions parseControllerOptions(const std::vector<std::string>& args) {
     if (a.has("plugin-options") && o.robot != "plugin") {
         throw cli::UsageError("--plugin-options: expected it with --robot plugin:PATH");
     }
+    if (const auto arm = a.value("arm")) {
+        constexpr const char* kUrdfPrefix = "urdf:";
+        if (arm->rfind(kUrdfPrefix, 0) == 0) {
+            o.arm.arm = "urdf";
+            o.arm.urdf_path = arm->substr(std::string(kUrdfPrefix).size());
+        } else if (*arm == "urdf") {
+            throw cli::UsageError("--arm urdf: expected urdf:FILE, the URDF file after urdf:");
+        } else {
+            o.arm.arm = *arm;
+        }
+        try {
+            armWithNeedleHolder(o.arm);
+        } catch (const UrdfError& e) {
+            throw cli::UsageError("--arm " + *arm + ": " + e.what());
+        }
+    }
     o.scenario_file = a.value("scenario");
     if (o.scenario_file) {
         try {
@@ -110,7 +129,7 @@ ControllerOptions parseControllerOptions(const std::vector<std::string>& args) {
         } catch (const ScenarioError& e) {
             throw cli::UsageError(std::string("--scenario: ") + e.what());
         }
-        if (!o.scenario->simulation) {
+        if (!o.scenario->simulation && o.robot == "simulated") {
             throw cli::UsageError("--scenario " + *o.scenario_file +
                                   ": no simulation block; the simulated rig needs one");
         }

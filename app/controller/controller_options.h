@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/arm/shipped_arms.h"
 #include "core/scenario/scenario.h"
 #include "hw/link/endpoint.h"
 
@@ -17,6 +18,10 @@
 //                        plugin:PATH, a robot driver plugin (hw/robot/robot_plugin.h),
 //                        checked when the options are parsed (loadable, ABI version)
 //   --plugin-options S   the options string the plugin is created with
+//   --arm NAME           the arm's kinematics (core/arm/shipped_arms.h): viper_s650 (default),
+//                        viper_s650_urdf, ur5e, or urdf:FILE (the lab's own URDF, its root link
+//                        to its only leaf); the plugin is created with it and the simulated rig
+//                        simulates it
 //   --scenario FILE      the scenario the simulated rig is built from (default: the
 //                        simulation defaults)
 //   --log FILE           append every state change and link event to FILE
@@ -37,6 +42,7 @@ struct ControllerOptions {
     std::string robot_plugin;         // for "plugin": the absolute path of the library
     std::string robot_plugin_name;    // as the plugin names itself
     std::string plugin_options;
+    ArmChoice arm;
     std::optional<std::string> scenario_file;
     std::optional<Scenario> scenario;  // loaded from scenario_file
     std::optional<std::string> log_file;

@@ -44,9 +44,20 @@ void LocalRig::open() {
     faults_.store(0);
     have_measured_ = false;
     schedule_loaded_ = false;
-    if (!run_->robot.configure() || !run_->robot.activate()) {
-        throw std::runtime_error(std::string(run_->hardware.robot->name()) +
-                                 " did not become active (" + toString(run_->robot.state()) + ")");
+    // A step that fails is named with the robot's own reason, as the plugin loader names it
+    // (bringUpRobotPlugin): "<name> did not activate: <reason> (now error)".
+    const auto failed = [this](const char* step) {
+        const char* why = run_->hardware.robot->errorMessage();
+        throw std::runtime_error(std::string(run_->hardware.robot->name()) + " did not " + step +
+                                 ": " +
+                                 (why != nullptr && why[0] != '\0' ? why : "it gave no reason") +
+                                 " (now " + toString(run_->robot.state()) + ")");
+    };
+    if (!run_->robot.configure()) {
+        failed("configure");
+    }
+    if (!run_->robot.activate()) {
+        failed("activate");
     }
     switch (options_.clock) {
         case RigClock::RealTime:

@@ -36,6 +36,7 @@ class LoadedRobotPlugin {
     LoadedRobotPlugin& operator=(const LoadedRobotPlugin&) = delete;
 
     RobotHardware& hardware() { return *hardware_; }
+    const RobotHardware& hardware() const { return *hardware_; }
     const std::string& name() const { return name_; }
     const std::string& path() const { return path_; }
     // "robot plugin 'NAME' (PATH)", the prefix of every message about it.

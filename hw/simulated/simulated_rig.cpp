@@ -20,7 +20,9 @@ SerialManipulator armOf(const SimulatedRigOptions& options) {
     return arm;
 }
 
-JointVector findHome(const SerialManipulator& arm, const SimulatedRigOptions& options) {
+}  // namespace
+
+JointVector simulatedHomePose(const SerialManipulator& arm, const SimulatedRigOptions& options) {
     // The holder straight above the entry point by the needle's free length.
     const Eigen::Vector3d holder =
         options.entry_base_m + Eigen::Vector3d(0.0, 0.0, options.needle_length_m);
@@ -38,6 +40,8 @@ JointVector findHome(const SerialManipulator& arm, const SimulatedRigOptions& op
     return s.q;
 }
 
+namespace {
+
 SimulatedViperOptions viperAt(SimulatedViperOptions options, const JointVector& home,
                               const std::string& arm_name) {
     options.initial_position = home;
@@ -45,7 +49,9 @@ SimulatedViperOptions viperAt(SimulatedViperOptions options, const JointVector& 
     return options;
 }
 
-TissueOptions tissueFor(const Scenario& scenario, const SimulatedRigOptions& rig) {
+}  // namespace
+
+TissueOptions simulatedTissueOptions(const Scenario& scenario, const SimulatedRigOptions& rig) {
     TissueOptions options = rig.tissue;
     if (!(options.dc_window_mm > 0.0)) {
         options.dc_window_mm = scenario.duty_cycle.delta_s_mm;
@@ -54,16 +60,14 @@ TissueOptions tissueFor(const Scenario& scenario, const SimulatedRigOptions& rig
     return options;
 }
 
-}  // namespace
-
 SimulatedRig::SimulatedRig(const Scenario& scenario, const SimulatedRigOptions& options)
     : scenario_(scenario),
       name_("simulated rig (" + options.arm_name + ", needle in tissue)"),
       arm_(armOf(options)),
       plane_(scenario.entry, options.entry_base_m, options.image_x_base),
-      home_(findHome(arm_, options)),
+      home_(simulatedHomePose(arm_, options)),
       viper_(arm_, viperAt(options.viper, home_, options.arm_name)),
-      tissue_(scenario, plane_, tissueFor(scenario, options)) {
+      tissue_(scenario, plane_, simulatedTissueOptions(scenario, options)) {
     tissue_.reset(trueHolderPose());
     positions_ = viper_.positions();
 }

@@ -53,6 +53,15 @@ struct SimulatedRigOptions {
 // speed limit. For any robot backend, a plugin's as well.
 SteeringConfig steeringConfigFor(const Scenario& scenario, const SerialManipulator& arm);
 
+// The simulated rig's home pose for `arm` (the needle vertical, its holder the needle's free
+// length above the entry point, joint 6 at home_joint6_rad): where SimulatedRig starts, and
+// where a plugin's simulated arm is created. Throws std::runtime_error naming the point when
+// no pose reaches it.
+JointVector simulatedHomePose(const SerialManipulator& arm, const SimulatedRigOptions& options);
+
+// The tissue options SimulatedRig gives its NeedleTissueModel for `scenario`.
+TissueOptions simulatedTissueOptions(const Scenario& scenario, const SimulatedRigOptions& options);
+
 class SimulatedRig : public RobotHardware {
   public:
     // Throws std::runtime_error (naming the point) when no home pose reaches the entry.
@@ -71,6 +80,7 @@ class SimulatedRig : public RobotHardware {
     // Truth: for the simulated camera and for scoring, never for the controller.
     const NeedleTruth& truth() const { return tissue_.truth(); }
     const std::vector<Eigen::Vector2d>& needlePolyline() const { return tissue_.polyline(); }
+    const NeedleTissueModel& tissue() const { return tissue_; }
     Eigen::Isometry3d trueHolderPose() const;
     // Fault injection and the true joints.
     SimulatedViper& viper() { return viper_; }

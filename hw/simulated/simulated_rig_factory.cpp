@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "core/common/angles.h"
+#include "hw/simulated/world_tap.h"
 
 namespace needlesteer {
 
@@ -14,54 +15,20 @@ PidGains gains(const PidTriple& g) {
     return PidGains{g.kp, g.ki, g.kd};
 }
 
-// Publishes the simulated truth the camera films after every control cycle, without locking
-// or allocating: the true tip, the controller's own depth and duty cycle (the tracker's prior
-// at the capture instant), and the needle polyline's new points.
-class WorldTap : public CycleObserver {
+// Publishes what the simulated rig's camera films after every control cycle.
+class WorldObserver : public CycleObserver {
   public:
-    WorldTap(const SimulatedRig& rig, std::shared_ptr<SimulatedWorldFeed> feed)
-        : rig_(rig), feed_(std::move(feed)) {}
-
-    void afterCycle(const TelemetrySample& sample) noexcept override {
-        const NeedleTruth& truth = rig_.truth();
-        TruthSnapshot snapshot;
-        snapshot.tip_x_mm = truth.tip.position.x();
-        snapshot.tip_y_mm = truth.tip.position.y();
-        snapshot.tip_angle_rad = truth.tip.angle_rad;
-        snapshot.depth_mm = truth.depth_mm;
-        snapshot.inserted = truth.inserted;
-        feed_->truth.publish(snapshot);
-        ControllerReport report;
-        report.depth_mm = sample.insertion_depth_mm;
-        report.dc_reference = sample.dc_reference;
-        report.direction = sample.direction;
-        report.inserting = true;
-        feed_->controller.publish(report);
-        // The polyline grows by a point every 0.25 mm; send what is new (or where it was
-        // pulled back to).
-        const auto& polyline = rig_.needlePolyline();
-        if (polyline.size() < needle_sent_) {
-            needle_sent_ = polyline.empty() ? 0 : polyline.size() - 1;
-        }
-        while (needle_sent_ < polyline.size()) {
-            const Eigen::Vector2d& p = polyline[needle_sent_];
-            if (!feed_->needle.tryPush({static_cast<std::int32_t>(needle_sent_), p.x(), p.y()})) {
-                break;  // the camera is behind: send the rest next cycle
-            }
-            ++needle_sent_;
-        }
-        feed_->cycles.fetch_add(1, std::memory_order_release);
-    }
+    WorldObserver(const SimulatedRig& rig, std::shared_ptr<SimulatedWorldFeed> feed)
+        : tap_(rig.tissue(), std::move(feed)) {}
+    void afterCycle(const TelemetrySample& sample) noexcept override { tap_.publish(sample); }
 
   private:
-    const SimulatedRig& rig_;
-    std::shared_ptr<SimulatedWorldFeed> feed_;
-    std::size_t needle_sent_ = 0;  // control thread only
+    WorldTap tap_;
 };
 
-// The scenario as the simulated rig runs it: a simulation block always present (the needle
-// behaving as identified, the ideal tissue, when the file has none).
-Scenario withTruth(Scenario scenario) {
+}  // namespace
+
+Scenario simulatedWorldOf(Scenario scenario) {
     if (!scenario.simulation) {
         SimulationTruth truth;
         truth.kappa_max_true_per_mm = scenario.needle.kappa_max_per_mm;
@@ -70,8 +37,6 @@ Scenario withTruth(Scenario scenario) {
     }
     return scenario;
 }
-
-}  // namespace
 
 SimulatedRigOptions simulatedRigOptions(const RigConfig& config, SimulatedRigOptions base) {
     // The tissue measures the spinning fraction over one duty cycle of the controller.
@@ -99,9 +64,14 @@ SimulatedRigOptions simulatedRigOptions(const RigConfig& config, SimulatedRigOpt
 
 SteeringConfig steeringConfigFor(const SimulatedRig& rig, const Scenario& scenario,
                                  const RigConfig& config) {
-    SteeringConfig c = rig.steeringConfig();
+    return steeringConfigFor(rig.arm(), scenario, config);
+}
+
+SteeringConfig steeringConfigFor(const SerialManipulator& arm, const Scenario& scenario,
+                                 const RigConfig& config) {
+    SteeringConfig c = steeringConfigFor(scenario, arm);
     c.duty_cycle.omega_ref_rad_s = degToRad(config.duty_cycle.omega_ref_deg_s);
-    const double spin_limit = 0.9 * rig.arm().joint(5).max_speed;
+    const double spin_limit = 0.9 * arm.joint(5).max_speed;
     if (c.duty_cycle.omega_ref_rad_s > spin_limit) {
         std::ostringstream m;
         m << "duty_cycle.omega_ref_deg_s (" << config.duty_cycle.omega_ref_deg_s
@@ -133,14 +103,14 @@ SteeringConfig steeringConfigFor(const SimulatedRig& rig, const Scenario& scenar
 RigHardwareFactory simulatedRigFactory(Scenario scenario, RigConfig config,
                                        std::shared_ptr<SimulatedWorldFeed> feed,
                                        SimulatedRigOptions base) {
-    return [scenario = withTruth(std::move(scenario)), config = std::move(config),
+    return [scenario = simulatedWorldOf(std::move(scenario)), config = std::move(config),
             feed = std::move(feed), base]() {
         auto rig = std::make_unique<SimulatedRig>(scenario, simulatedRigOptions(config, base));
         SimulatedRig& simulated = *rig;
         RigHardware hardware(std::move(rig), simulated.arm(),
                              steeringConfigFor(simulated, scenario, config), simulated.name());
         if (feed) {
-            hardware.observer = std::make_unique<WorldTap>(simulated, feed);
+            hardware.observer = std::make_unique<WorldObserver>(simulated, feed);
         }
         return hardware;
     };

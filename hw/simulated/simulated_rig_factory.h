@@ -26,6 +26,13 @@ SimulatedRigOptions simulatedRigOptions(const RigConfig& config, SimulatedRigOpt
 // limits.max_insertion_speed_mm_s.
 SteeringConfig steeringConfigFor(const SimulatedRig& rig, const Scenario& scenario,
                                  const RigConfig& config);
+// The same for any arm model: a robot plugin's rig (plugin_rig_factory.h).
+SteeringConfig steeringConfigFor(const SerialManipulator& arm, const Scenario& scenario,
+                                 const RigConfig& config);
+
+// The scenario as the simulated tissue runs it: a simulation block always present (the needle
+// behaving as identified, the ideal tissue, when the file has none).
+Scenario simulatedWorldOf(Scenario scenario);
 
 // Builds the simulated rig of `scenario` (its `simulation` block is the tissue's truth; a
 // scenario without one is simulated as identified). When `feed` is given, the rig publishes

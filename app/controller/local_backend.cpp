@@ -6,13 +6,16 @@
 #include "core/common/angles.h"
 #include "core/scenario/scenario_loader.h"
 #include "hw/robot/local_rig.h"
+#include "hw/simulated/plugin_rig_factory.h"
 #include "hw/simulated/simulated_rig_factory.h"
 #include "hw/simulated/simulated_world.h"
 
-// The default backend of the controller process: the simulated Viper s650 and the needle
-// in the scenario's simulated tissue (hw/simulated), as the one rig assembly of the project
-// (hw/robot/local_rig.h) runs it on the real-time loop thread. The link thread talks to the
-// control thread only through the rig's lock-free channels.
+// The controller process's robot backends, both the one rig assembly of the project
+// (hw/robot/local_rig.h) on the real-time loop thread: the simulated Viper s650 (or the arm of
+// --arm) with the needle in the scenario's simulated tissue (hw/simulated), the default; or a
+// robot driver plugin (--robot plugin:PATH, hw/simulated/plugin_rig_factory.h), with the needle
+// in the simulated tissue when the plugin is the simulated arm and none with any other. The
+// link thread talks to the control thread only through the rig's lock-free channels.
 namespace needlesteer::controller {
 
 namespace {
@@ -32,29 +35,50 @@ constexpr const char* kDefaultScenario = R"({
   "simulation": {"seed": 1}
 })";
 
-class SimulatedBackend : public ControllerBackend {
+// The rig configuration the command line implies: no configuration file here, so the
+// scenario's duty cycling holds, and the arm and the plugin are the options'.
+RigConfig rigConfigOf(const Scenario& scenario, const ControllerOptions& options) {
+    RigConfig config;
+    config.control_loop.rate_hz = options.rate_hz;
+    config.duty_cycle.omega_ref_deg_s = scenario.duty_cycle.omega_ref_deg_s;
+    config.duty_cycle.delta_s_mm = scenario.duty_cycle.delta_s_mm;
+    config.robot.arm = options.arm;
+    config.needle_holder = needleHolderDefault(options.arm);
+    if (options.robot == "plugin") {
+        config.robot.backend = RobotBackend::Plugin;
+        config.robot.plugin = options.robot_plugin;
+        config.robot.plugin_options = options.plugin_options;
+    }
+    return config;
+}
+
+class LocalBackend : public ControllerBackend {
   public:
-    SimulatedBackend(Scenario scenario, const ControllerOptions& options, EventLog& log)
+    LocalBackend(Scenario scenario, const ControllerOptions& options, EventLog& log)
         : scenario_(std::move(scenario)), feed_(std::make_shared<SimulatedWorldFeed>()), log_(log) {
-        RigConfig config;
-        config.control_loop.rate_hz = options.rate_hz;
-        // No rig configuration here: the scenario's duty cycling holds.
-        config.duty_cycle.omega_ref_deg_s = scenario_.duty_cycle.omega_ref_deg_s;
-        config.duty_cycle.delta_s_mm = scenario_.duty_cycle.delta_s_mm;
+        const RigConfig config = rigConfigOf(scenario_, options);
         LocalRigOptions rig_options = localRigOptions(config, RigClock::RealTime);
         rig_options.loop.realtime_priority = options.realtime_priority;
         rig_options.loop.lock_memory = options.lock_memory;
         rig_options.loop.warn = [&log](const std::string& w) { log.write("control loop: " + w); };
         rig_options.limits.max_depth_mm = scenario_.needle.max_depth_mm;
-        rig_ =
-            std::make_unique<LocalRig>(simulatedRigFactory(scenario_, config, feed_), rig_options);
+        RigHardwareFactory factory = options.robot == "plugin"
+                                         ? pluginRigFactory(scenario_, config, feed_)
+                                         : simulatedRigFactory(scenario_, config, feed_);
+        rig_ = std::make_unique<LocalRig>(std::move(factory), rig_options);
+        // A plugin other than the simulated arm moves a real arm: no simulated needle, no
+        // phantom to record.
+        simulated_world_ =
+            options.robot != "plugin" || options.robot_plugin_name == kSimulatedArmPluginName;
     }
-    ~SimulatedBackend() override { shutdown(); }
+    ~LocalBackend() override { shutdown(); }
 
     std::string description() const override {
         return rig_->description() + ", scenario '" + scenario_.name + "'";
     }
-    std::optional<Scenario> scenario() const override { return scenario_; }
+    std::optional<Scenario> scenario() const override {
+        return simulated_world_ ? std::optional<Scenario>(scenario_) : std::nullopt;
+    }
     double telemetryRateHz() const override { return rig_->telemetryRateHz(); }
     ControllerLimits limits() const override { return rig_->limits(); }
     bool loadSchedule(const DutyCycleSchedule& schedule, std::string& reason) override {
@@ -88,7 +112,7 @@ class SimulatedBackend : public ControllerBackend {
 
   private:
     // The simulated truth at the end of the schedule, in the log for scoring: the world's
-    // part only; the controller and the console never read it.
+    // part only; the controller and the console never read it. Nothing with a real arm.
     std::string truthAtEnd() {
         const auto truth = feed_->truth.readIfNew(truth_seen_);
         if (!truth) {
@@ -115,6 +139,7 @@ class SimulatedBackend : public ControllerBackend {
     std::shared_ptr<SimulatedWorldFeed> feed_;
     EventLog& log_;
     std::unique_ptr<LocalRig> rig_;
+    bool simulated_world_ = true;
     unsigned truth_seen_ = 0;
     bool finish_reported_ = false;
 };
@@ -123,17 +148,10 @@ class SimulatedBackend : public ControllerBackend {
 
 std::unique_ptr<ControllerBackend> makeBackend(const ControllerOptions& options, EventLog& log,
                                                std::string& error) {
-    if (options.robot != "simulated") {
-        // Never the simulated rig in a plugin's place: the plugin backend is built by the rig
-        // assembly (loadRobotPlugin, hw/robot/robot_plugin_loader.h), not wired here yet.
-        error = "robot plugin '" + options.robot_plugin_name + "' (" + options.robot_plugin +
-                "): this controller does not run robot plugins yet (docs/robots.md)";
-        return nullptr;
-    }
     try {
         Scenario scenario = options.scenario ? *options.scenario
                                              : parseScenario(kDefaultScenario, "built-in scenario");
-        return std::make_unique<SimulatedBackend>(std::move(scenario), options, log);
+        return std::make_unique<LocalBackend>(std::move(scenario), options, log);
     } catch (const std::exception& e) {
         error = e.what();
         return nullptr;
