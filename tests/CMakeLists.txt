@@ -79,9 +79,12 @@ endforeach()
 needlesteer_test_folder(app gui needlesteer_app needlesteer_qt_test_main
     $<TARGET_OBJECTS:needlesteer_resources>)
 # The console with robot.backend "plugin" (tests/app/plugin_console_test.cpp).
-add_dependencies(test_app needlesteer_robot_simulated)
+add_dependencies(test_app needlesteer_robot_simulated test_failing_plugin
+    test_robot_plugin_template)
 target_compile_definitions(test_app PRIVATE
-    NEEDLESTEER_SIMULATED_ARM_PLUGIN="$<TARGET_FILE:needlesteer_robot_simulated>")
+    NEEDLESTEER_SIMULATED_ARM_PLUGIN="$<TARGET_FILE:needlesteer_robot_simulated>"
+    NEEDLESTEER_TEST_FAILING_PLUGIN="$<TARGET_FILE:test_failing_plugin>"
+    NEEDLESTEER_TEST_TEMPLATE_PLUGIN="$<TARGET_FILE:test_robot_plugin_template>")
 # The headless closed-loop simulation (sim/, core and hw only) and the commands (app/cli,
 # the whole application): no display. Label `app`: the commands would rebuild the console
 # under the sanitizers, and the simulations' long closed loops (minutes of simulated time

@@ -7,6 +7,8 @@
 #include "hw/link/remote_steering_rig.h"
 #include "hw/link/token_file.h"
 #include "hw/robot/local_rig.h"
+#include "hw/robot/robot_plugin_loader.h"
+#include "hw/simulated/plugin_rig_factory.h"
 #include "hw/simulated/simulated_rig_factory.h"
 
 namespace needlesteer::console {
@@ -45,6 +47,51 @@ ProcedureController::RigFactory simulatedRigs(std::shared_ptr<const RigConfig> c
     };
 }
 
+// A robot driver plugin's rig for each insertion (hw/simulated/plugin_rig_factory.h), on the
+// same clock as the simulated rig's. The plugin is loaded and brought up at each Start; its
+// refusal is the loader's message. When it is the simulated arm, the insertion's simulated
+// tissue is drawn as the simulated rig's is and publishes into a fresh feed of `hub`.
+ProcedureController::RigFactory pluginRigs(std::shared_ptr<const RigConfig> config,
+                                           std::shared_ptr<SimulatedWorldHub> hub) {
+    auto insertions = std::make_shared<std::uint64_t>(0);
+    return [config, hub, insertions](const Scenario& scenario,
+                                     std::string& error) -> std::unique_ptr<SteeringRig> {
+        try {
+            const RigClock clock =
+                config->robot.simulation_speed > 1.0 ? RigClock::Paced : RigClock::RealTime;
+            if (clock == RigClock::Paced) {
+                // Simulated time drives the simulated arm only: a real arm moves in real time.
+                const RobotPluginInfo info = probeRobotPlugin(config->robot.plugin);
+                if (info.name != kSimulatedArmPluginName) {
+                    error = "robot.simulation_speed " +
+                            QString::number(config->robot.simulation_speed).toStdString() +
+                            ": robot plugin '" + info.name + "' (" + info.path +
+                            ") is not the simulated arm and runs in real time only; set "
+                            "robot.simulation_speed to 1";
+                    return nullptr;
+                }
+            }
+            LocalRigOptions options = localRigOptions(*config, clock);
+            options.loop.warn = [](const std::string&) {};  // shown by the loop statistics
+            const Scenario world =
+                scenario.simulation
+                    ? drawSimulation(scenario, scenario.simulation->seed + (*insertions)++)
+                    : scenario;
+            return std::make_unique<LocalRig>(pluginRigFactory(world, *config, hub->renew()),
+                                              options);
+        } catch (const std::exception& e) {
+            error = e.what();
+            return nullptr;
+        }
+    };
+}
+
+QString clockSummary(const RigConfig& config) {
+    return config.robot.simulation_speed > 1.0
+               ? QObject::tr("simulated time ×%1").arg(config.robot.simulation_speed)
+               : QObject::tr("real-time loop %1 Hz").arg(config.control_loop.rate_hz);
+}
+
 }  // namespace
 
 RigConfig defaultRigConfig() {
@@ -66,11 +113,7 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
         case RobotBackend::Simulated:
             parts.world = std::make_shared<SimulatedWorldHub>();
             parts.rig_factory = simulatedRigs(parts.config, parts.world);
-            parts.rig_summary = config.robot.simulation_speed > 1.0
-                                    ? QObject::tr("Simulated rig, simulated time ×%1")
-                                          .arg(config.robot.simulation_speed)
-                                    : QObject::tr("Simulated rig, real-time loop %1 Hz")
-                                          .arg(config.control_loop.rate_hz);
+            parts.rig_summary = QObject::tr("Simulated rig, %1").arg(clockSummary(config));
             break;
         case RobotBackend::Remote: {
             // needlesteer-controller on the computer wired to the robot: the link
@@ -105,27 +148,15 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
                 QObject::tr("Remote controller %1").arg(QString::fromStdString(address));
             break;
         }
-        case RobotBackend::Plugin: {
-            // A driver plugin runs under needlesteer-controller on the robot's computer (its
-            // real-time loop, its e-stop chain); the console drives it through backend
-            // "remote". Said at every Start, never a silent fallback.
-            const std::string plugin = config.robot.plugin;
-            parts.warnings.push_back(
-                QObject::tr("robot.backend \"plugin\": run needlesteer-controller --robot "
-                            "plugin:%1 on the robot's computer and set robot.backend \"remote\"")
-                    .arg(QString::fromStdString(plugin)));
-            parts.rig_factory = [plugin](const Scenario&,
-                                         std::string& error) -> std::unique_ptr<SteeringRig> {
-                error =
-                    "this console drives a robot plugin through needlesteer-controller: run "
-                    "needlesteer-controller --robot plugin:" +
-                    plugin + " and set robot.backend \"remote\" (docs/robots.md)";
-                return nullptr;
-            };
-            parts.rig_summary = QObject::tr("Robot plugin %1 (through needlesteer-controller)")
-                                    .arg(QString::fromStdString(plugin));
+        case RobotBackend::Plugin:
+            // The driver plugin in this process, through the same rig assembly; with the
+            // simulated arm plugin the simulated camera films the needle that arm drives.
+            parts.world = std::make_shared<SimulatedWorldHub>();
+            parts.rig_factory = pluginRigs(parts.config, parts.world);
+            parts.rig_summary =
+                QObject::tr("Robot plugin %1, %2")
+                    .arg(QString::fromStdString(config.robot.plugin), clockSummary(config));
             break;
-        }
     }
     return parts;
 }

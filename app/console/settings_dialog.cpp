@@ -82,7 +82,7 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     backend_ = new QComboBox(robot);
     backend_->addItems({tr("Simulated rig (in this process)"),
                         tr("Remote controller (needlesteer-controller)"),
-                        tr("Robot driver plugin (robot.plugin)")});
+                        tr("Robot driver plugin (robot.plugin, in this process)")});
     address_ = new QLineEdit(robot);
     address_->setPlaceholderText(QStringLiteral("host:port"));
     rf->addRow(tr("Backend"), backend_);
@@ -100,7 +100,9 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
            "OpenIGTLinkIF here (docs/slicer.md)"));
     rf->addRow(tr("3D Slicer server"), slicer_listen_);
     sim_speed_ = spin(robot, 1, 100, 1, tr(" × real time"));
-    sim_speed_->setToolTip(tr("Simulated rig only: 1 is real time on the real-time loop"));
+    sim_speed_->setToolTip(
+        tr("The simulated rig and the simulated arm's plugin only: 1 is real time on the "
+           "real-time loop; a real arm's plugin runs at 1"));
     rf->addRow(tr("Simulation speed"), sim_speed_);
     auto* tool_grid = new QGridLayout();
     const char* axes[3] = {"x", "y", "z"};
