@@ -54,9 +54,11 @@ std::optional<TelemetrySample> insert(ControllerProcess& controller, int port,
         ADD_FAILURE() << "no telemetry reached the console";
         return std::nullopt;
     }
+    std::size_t faulted = 0;
     for (const TelemetrySample& s : samples) {
-        EXPECT_EQ(s.fault_flags, 0U);
+        faulted += s.fault_flags != 0U ? 1 : 0;
     }
+    EXPECT_EQ(faulted, 0U) << "of " << samples.size() << " samples";
     return samples.back();
 }
 
@@ -71,8 +73,7 @@ struct Insertion {
 
 // A straight insertion (DC = 1, spinning all the way) on a controller started with `args`.
 std::optional<Insertion> insertStraight(std::vector<std::string> args, double to_mm) {
-    args.insert(args.end(),
-                {"--listen", "127.0.0.1:0", "--no-realtime-priority", "--no-memory-lock"});
+    args.insert(args.end(), {"--listen", "127.0.0.1:0"});
     ControllerProcess controller(args);
     const auto backend = controller.waitForLine("robot backend: (.*)", 20.0);
     if (!backend) {
@@ -148,7 +149,7 @@ TEST(ControllerPlugin, TheSimulatedArmPluginInsertsIntoTheSimulatedTissue) {
 TEST(ControllerPlugin, AnotherPluginRunsWithNoSimulatedNeedle) {
     ControllerProcess controller({"--listen", "127.0.0.1:0", "--robot",
                                   "plugin:" NEEDLESTEER_TEST_TEMPLATE_PLUGIN, "--plugin-options",
-                                  "10.0.0.2", "--no-realtime-priority", "--no-memory-lock"});
+                                  "10.0.0.2"});
     const auto backend = controller.waitForLine("robot backend: (.*)", 20.0);
     ASSERT_TRUE(backend) << controller.allOutput();
     EXPECT_NE((*backend)[1].str().find("robot plugin 'my arm (template)' ("), std::string::npos);
