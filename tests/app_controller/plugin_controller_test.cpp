@@ -7,6 +7,8 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
 #include <thread>
 
 #include "hw/link/remote_rig.h"
@@ -144,6 +146,39 @@ TEST(ControllerPlugin, TheSimulatedArmPluginInsertsIntoTheSimulatedTissue) {
     EXPECT_NEAR(plugin->depth_mm, builtin->depth_mm, 0.05);
 }
 
+// The arm is the option's (--arm): a UR5e, whose wrist turns at 180 deg/s, on the default
+// phantom spun at 150 deg/s (3 mm per turn, 1.25 mm/s), through the simulated arm's plugin.
+TEST(ControllerPlugin, TheArmOptionPutsAUr5eBehindTheSimulatedArmPlugin) {
+    const std::string scenario = std::string(::testing::TempDir()) + "/needlesteer_plugin_ur5e_" +
+                                 std::to_string(::getpid()) + ".json";
+    {
+        std::ofstream out(scenario);
+        out << R"({"format": "needlesteer.scenario/1", "name": "ur5e-straight",
+          "workspace": {"rect": [0, 0, 100, 170]}, "obstacles": [],
+          "entry": {"position": [40, 5], "angle_deg": 90},
+          "target": {"position": [60, 125], "radius_mm": 1.0},
+          "needle": {"kappa_max_per_mm": 0.004, "max_depth_mm": 160},
+          "duty_cycle": {"omega_ref_deg_s": 150, "delta_s_mm": 3.0, "turns_per_cycle": 1},
+          "simulation": {"seed": 1}})";
+    }
+    const auto ur5e = insertStraight({"--robot", "plugin:" NEEDLESTEER_SIMULATED_ARM_PLUGIN,
+                                      "--arm", "ur5e", "--scenario", scenario},
+                                     10.0);
+    std::remove(scenario.c_str());
+    ASSERT_TRUE(ur5e);
+    EXPECT_NE(ur5e->backend.find("arm ur5e, the needle in simulated tissue"), std::string::npos)
+        << ur5e->backend;
+    std::printf(
+        "UR5e through the plugin: measured depth %.3f mm; simulated needle: depth %.3f mm, tip "
+        "(%.3f, %.3f) mm at %.2f deg\n",
+        ur5e->last.insertion_depth_mm, ur5e->depth_mm, ur5e->tip_x_mm, ur5e->tip_y_mm,
+        ur5e->tip_angle_deg);
+    EXPECT_NEAR(ur5e->last.insertion_depth_mm, 10.0, 0.05);
+    EXPECT_NEAR(ur5e->depth_mm, 10.0, 0.05);
+    EXPECT_NEAR(ur5e->tip_x_mm, 40.0, 0.1);
+    EXPECT_NEAR(ur5e->tip_angle_deg, 90.0, 0.5);
+}
+
 // A plugin that is not the simulated arm stands for a real arm: the controller steers it and
 // reports telemetry; there is no simulated needle and no truth in its log.
 TEST(ControllerPlugin, AnotherPluginRunsWithNoSimulatedNeedle) {
@@ -186,6 +221,9 @@ TEST(ControllerPlugin, EveryRefusalStopsTheStartWithTheLoadersMessage) {
          2,
          "robot plugin built for plugin ABI version 2; this needlesteer has ABI version 1: "
          "rebuild the plugin against this version's hw/robot/robot_plugin.h"},
+        {{"--robot", "plugin:" NEEDLESTEER_SIMULATED_ARM_PLUGIN, "--arm", "kuka"},
+         2,
+         "--arm kuka: arm \"kuka\": unknown; expected one of"},
         // Loaded and brought up when the rig is built: exit 1.
         {{"--robot", "plugin:" NEEDLESTEER_SIMULATED_ARM_PLUGIN, "--plugin-options", "colour=red"},
          1,
