@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "tests/support/scratch_dir.h"
 
 // What the robustness suite shares: a scratch folder, the files of every kind the project
 // reads (good ones, for the readers to be fed each other's), and the commands run through
@@ -27,24 +28,14 @@ namespace fs = std::filesystem;
 // sanitizers everything is several times slower, so the refusals must be far quicker).
 inline constexpr double kAnswerWithinS = 30.0;
 
-class Scratch {
+// A scratch folder with the hostile files the suite feeds the readers.
+class Scratch : public test::ScratchDir {
   public:
-    Scratch() {
-        std::string pattern = (fs::temp_directory_path() / "needlesteer-robust-XXXXXX").string();
-        if (mkdtemp(pattern.data()) == nullptr) {
-            std::abort();
-        }
-        path_ = pattern;
-    }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    Scratch(const Scratch&) = delete;
-    Scratch& operator=(const Scratch&) = delete;
+    Scratch() : test::ScratchDir("needlesteer-robust") {}
 
-    const fs::path& path() const { return path_; }
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+    std::string operator/(const std::string& name) const {
+        return (test::ScratchDir::operator/(name)).string();
+    }
 
     std::string write(const std::string& name, const std::string& text) const {
         const std::string file = *this / name;
@@ -71,9 +62,6 @@ class Scratch {
         fs::resize_file(file, bytes);
         return file;
     }
-
-  private:
-    fs::path path_;
 };
 
 struct CommandRun {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/support/command_run.h"
+#include "tests/support/scratch_dir.h"
 
 #include <stdlib.h>
 
@@ -27,25 +28,13 @@ CommandRun scenario(const std::vector<std::string>& args) {
     return test::runCommand("scenario", args);
 }
 
-class Scratch {
+// Paths as strings: the commands take their arguments as text.
+class Scratch : public test::ScratchDir {
   public:
-    Scratch() {
-        std::string pattern = (fs::temp_directory_path() / "needlesteer-gen-XXXXXX").string();
-        if (mkdtemp(pattern.data()) == nullptr) {
-            std::abort();
-        }
-        path_ = pattern;
+    Scratch() : test::ScratchDir("needlesteer-gen") {}
+    std::string operator/(const std::string& name) const {
+        return (test::ScratchDir::operator/(name)).string();
     }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    Scratch(const Scratch&) = delete;
-    Scratch& operator=(const Scratch&) = delete;
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
-  private:
-    fs::path path_;
 };
 
 std::string readFile(const fs::path& file) {

@@ -8,33 +8,13 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/control/telemetry.h"
+#include "tests/support/scratch_dir.h"
 
 // Fixtures shared by the session tests: a scratch folder, telemetry samples whose every
 // field differs and depends on the index, and synthetic camera frames.
 namespace needlesteer::test {
 
-class ScratchDir {
-  public:
-    ScratchDir() {
-        std::string pattern =
-            (std::filesystem::temp_directory_path() / "needlesteer-session-XXXXXX").string();
-        if (mkdtemp(pattern.data()) == nullptr) {
-            std::abort();
-        }
-        path_ = pattern;
-    }
-    ~ScratchDir() {
-        std::error_code ec;
-        std::filesystem::remove_all(path_, ec);
-    }
-    ScratchDir(const ScratchDir&) = delete;
-    ScratchDir& operator=(const ScratchDir&) = delete;
-    const std::filesystem::path& path() const { return path_; }
-    std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
-
-  private:
-    std::filesystem::path path_;
-};
+using ScratchDir = test::ScratchDir;
 
 // Sample i at 1 kHz; each field a different function of i, so a swapped or dropped column
 // shows up as a mismatch.
