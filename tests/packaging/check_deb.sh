@@ -34,13 +34,23 @@ trap 'rm -rf "$root"' EXIT
 dpkg-deb -x "$deb" "$root"
 "$root/usr/bin/needlesteer" --version | grep -q '^needlesteer ' \
     || { echo "FAIL: packaged needlesteer --version"; exit 1; }
-# The packaged controller probes the packaged robot plugin (its ABI version) and says why it
-# does not run it yet, rather than running anything else.
-# It exits 1 (no backend to run), so its output is read first: under pipefail the pipe into
-# grep would report that exit status, not the match.
-probe=$("$root/usr/bin/needlesteer-controller" \
+# The packaged controller loads the packaged robot plugin (its ABI checked) and runs it: it
+# names the plugin as its backend and listens; then it is stopped with SIGTERM, which it
+# answers by holding the motion and exiting.
+probe_log=$(mktemp)
+"$root/usr/bin/needlesteer-controller" \
     --robot plugin:"$root/usr/lib/needlesteer/robots/libneedlesteer-robot-simulated.so" \
-    --no-record --listen 127.0.0.1:0 2>&1 || true)
+    --no-record --listen 127.0.0.1:0 2>"$probe_log" &
+controller=$!
+for _ in $(seq 1 200); do
+    grep -q "robot plugin 'simulated arm'" "$probe_log" && break
+    kill -0 "$controller" 2>/dev/null || break
+    sleep 0.1
+done
+kill -TERM "$controller" 2>/dev/null || true
+wait "$controller" || true
+probe=$(cat "$probe_log")
+rm -f "$probe_log"
 grep -q "robot plugin 'simulated arm'" <<<"$probe" \
     || { echo "FAIL: packaged needlesteer-controller --robot plugin: $probe"; exit 1; }
 echo "package OK: $(wc -l <<<"$files") entries"
