@@ -32,8 +32,10 @@ double DutyCycleController::fullTurnPeriodS() const {
 void DutyCycleController::reset(double joint6_measured, int direction) {
     direction_ = direction < 0 ? -1 : 1;
     joint6_command_ = joint6_measured;
-    joint6_plus_ = joint6_measured - (direction_ < 0 ? kPi : 0.0);
-    spin_sign_ = 1;
+    joint6_plus_ = joint6_measured - (direction_ < 0 ? kPi : 0.0) + config_.bevel_roll_rad;
+    // The first turn, to the rolled bevel, goes the short way: a negative roll spins back.
+    spin_sign_ = config_.bevel_roll_rad < 0.0 ? -1 : 1;
+    roll_pending_ = config_.bevel_roll_rad != 0.0;
     running_ = false;
     faults_ = 0;
     complete_ = false;
@@ -93,8 +95,10 @@ bool DutyCycleController::beginCycle(double depth_mm) {
     const double target_bevel = bevelAngle(direction);
     const auto turnFor = [&](int sign) {
         double to_bevel = positiveAngle(sign * (target_bevel - joint6_command_));
-        if (to_bevel < config_.turn_tolerance_rad ||
-            to_bevel > kTwoPi - config_.turn_tolerance_rad) {
+        // Within the tolerance joint 6 is at the bevel angle already -- unless this is the
+        // first turn to a rolled bevel, however small the roll.
+        if (!roll_pending_ && (to_bevel < config_.turn_tolerance_rad ||
+                               to_bevel > kTwoPi - config_.turn_tolerance_rad)) {
             to_bevel = 0.0;
         }
         if (!spins) {
@@ -129,6 +133,7 @@ bool DutyCycleController::beginCycle(double depth_mm) {
     cycle_elapsed_s_ = 0.0;
     turn_target_ = joint6_command_ + spin_sign_ * turn;
     turn_wait_s_ = 0.0;
+    roll_pending_ = false;
     return true;
 }
 

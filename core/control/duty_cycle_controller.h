@@ -47,6 +47,10 @@ struct DutyCycleConfig {
     // rather than kappa_max (1 - DC): at most this fraction of kappa_max too much, which the
     // feedback corrects, and the slowest insertion is min_spinning_dc delta_s / T_rot.
     double min_spinning_dc = 0.05;
+    // The bevel alignment's roll (the rig's needle.bevel_roll_deg): the bevel sits this far
+    // from the joint 6 angle it is reset at, so the bevel angle of side +1 is the reset angle
+    // plus it, and the first cycle turns joint 6 to it (the short way) before anything else.
+    double bevel_roll_rad = 0.0;
 };
 
 struct DutyCycleOutput {
@@ -72,7 +76,8 @@ class DutyCycleController {
     explicit DutyCycleController(const DutyCycleConfig& config);
 
     // STOP, joint 6 commanded where it is measured, the bevel on `direction`'s side. The
-    // joint 6 angle of direction +1 (the calibrated bevel roll) is remembered from here.
+    // joint 6 angle of direction +1 (the calibrated bevel roll, plus bevel_roll_rad) is
+    // remembered from here.
     void reset(double joint6_measured, int direction = 1);
     // After a fault: STOP, joint 6 commanded where it is measured, the bevel side recomputed
     // from the joint 6 angle and the calibrated roll (the next cycle realigns it).
@@ -117,6 +122,7 @@ class DutyCycleController {
     double joint6_plus_ = 0.0;  // joint 6 angle with the bevel on side +1
     int direction_ = 1;         // side the bevel is on (after the current turn)
     int spin_sign_ = 1;
+    bool roll_pending_ = false;  // the first turn to the rolled bevel is still to come
 
     // The cycle in force.
     double duty_cycle_ = 0.0;
