@@ -156,6 +156,9 @@ constexpr std::array<const char*, 3> kCameraSources{"simulated", "device", "vide
 constexpr std::array<const char*, 2> kTrackings{"manual", "automatic"};
 constexpr std::array<const char*, 2> kStallPolicies{"pause", "continue"};
 constexpr std::array<const char*, 3> kBackends{"simulated", "remote", "plugin"};
+// A roll beyond this is a needle mounted wrong, not a misalignment to turn away (the bevel
+// alignment refuses such a fit too).
+constexpr double kMaxBevelRollDeg = 45.0;
 constexpr std::array<const char*, 4> kArms{"viper_s650", "viper_s650_urdf", "ur5e", "urdf"};
 
 bool isUrdfArm(const ArmChoice& arm) {
@@ -317,6 +320,12 @@ RigConfig parseRigConfig(const std::string& json_text, const std::string& source
                                         "(put the holder in the URDF)");
         }
     }
+    if (const Json* j = r.object("needle")) {
+        ObjectReader n(*j, "needle", source_name);
+        c.needle.bevel_roll_deg = n.number("bevel_roll_deg", c.needle.bevel_roll_deg,
+                                           -kMaxBevelRollDeg, kMaxBevelRollDeg);
+        n.finish();
+    }
     if (const Json* j = r.object("insertion_pid")) {
         ObjectReader p(*j, "insertion_pid", source_name);
         for (const auto& [key, gains] :
@@ -406,6 +415,7 @@ std::string writeRigConfig(const RigConfig& c) {
                   {"tip_link", c.robot.arm.links.tip_link}};
     j["needle_holder"] = {{"translation_mm", c.needle_holder.translation_mm},
                           {"rotation_deg", c.needle_holder.rotation_deg}};
+    j["needle"] = {{"bevel_roll_deg", c.needle.bevel_roll_deg}};
     const auto gains = [](const PidTriple& g) {
         return nlohmann::ordered_json{{"kp", g.kp}, {"ki", g.ki}, {"kd", g.kd}};
     };

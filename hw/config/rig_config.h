@@ -97,6 +97,15 @@ struct RigLimits {
     double following_error_deg = 0.3;  // joints 1-5; joint 6 spins behind its servo lag
 };
 
+// The needle as mounted in its holder. The bevel alignment of the calibration (section VI,
+// core/vision/bevel_alignment.h) finds the roll the bevel sits at off the calibrated bevel side
+// and stores its opposite here: joint 6 then turns the needle by bevel_roll_deg before the
+// first insertion, every bevel angle of the duty-cycling (the calibrated side and the half turn
+// from it) offset by it, so that the needle bends in the phantom plane.
+struct NeedleSettings {
+    double bevel_roll_deg = 0.0;  // in [-45, 45]
+};
+
 // The 3D Slicer server (docs/slicer.md): empty `listen` serves nothing.
 struct SlicerSettings {
     std::string listen;  // "ADDR:PORT", e.g. "127.0.0.1:18945"
@@ -108,6 +117,7 @@ struct RigConfig {
     CameraSettings camera;
     RobotSettings robot;
     ToolTransform needle_holder;
+    NeedleSettings needle;
     InsertionPidGains insertion_pid;
     DutyCycleSettings duty_cycle;
     ControlLoopSettings control_loop;

@@ -110,6 +110,8 @@ SteeringConfig steeringConfigFor(const SimulatedRig& rig, const Scenario& scenar
         throw std::runtime_error(m.str());
     }
     c.duty_cycle.delta_s_mm = config.duty_cycle.delta_s_mm;
+    // The bevel alignment's roll comes from the configuration only, never from the tissue.
+    c.duty_cycle.bevel_roll_rad = degToRad(config.needle.bevel_roll_deg);
     c.insertion.tilt = gains(config.insertion_pid.tilt);
     c.insertion.lateral = gains(config.insertion_pid.lateral);
     c.insertion.depth = gains(config.insertion_pid.depth);

@@ -30,11 +30,15 @@ inline DutyCycleSchedule makeSchedule(std::initializer_list<DutyCycleSegment> se
 struct RigHarness {
     static constexpr double kDt = 0.001;
 
+    // `steering` replaces the scenario's steering configuration (the rig's steeringConfig())
+    // when given.
     explicit RigHarness(const Scenario& scenario, const SimulatedRigOptions& options = {},
-                        const SerialManipulator* controller_arm = nullptr)
+                        const SerialManipulator* controller_arm = nullptr,
+                        const SteeringConfig* steering = nullptr)
         : rig(scenario, options),
           robot(rig),
-          cycle(controller_arm != nullptr ? *controller_arm : rig.arm(), rig.steeringConfig()),
+          cycle(controller_arm != nullptr ? *controller_arm : rig.arm(),
+                steering != nullptr ? *steering : rig.steeringConfig()),
           channels(std::make_unique<SteeringChannels>()),
           loop(robot, cycle, *channels) {
         robot.configure();
