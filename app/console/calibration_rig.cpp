@@ -4,13 +4,9 @@
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrent>
 
-#include "core/geometry/polygon.h"
-#include "core/vision/plane_rectification.h"
-#include "core/vision/tip_tracker.h"
 #include "hw/camera/phantom_scene.h"
+#include "hw/camera/pure_insertion_runs.h"
 #include "hw/camera/simulated_calibration.h"
-#include "hw/camera/simulated_camera.h"
-#include "hw/camera/simulated_pure_insertion.h"
 
 namespace needlesteer::console {
 
@@ -62,13 +58,26 @@ QString ConsoleCalibrationRig::pureInsertionsUnavailable() const {
 void ConsoleCalibrationRig::runPureInsertions(int count, double depth_mm,
                                               const vision::CameraCalibration& calibration,
                                               TrajectoriesDone done) {
+    runRolledPureInsertions(std::vector<double>(static_cast<std::size_t>(std::max(count, 0)), 0.0),
+                            depth_mm, calibration, std::move(done));
+}
+
+void ConsoleCalibrationRig::runRolledPureInsertions(const std::vector<double>& roll_offsets_deg,
+                                                    double depth_mm,
+                                                    const vision::CameraCalibration& calibration,
+                                                    TrajectoriesDone done) {
     const Scenario scenario = scenario_;
     const double fps = config_.camera.fps;
-    (void)QtConcurrent::run([scenario, fps, count, depth_mm, calibration, done] {
+    // The holder's roll is the configured one plus each run's offset.
+    std::vector<double> offsets = roll_offsets_deg;
+    for (double& o : offsets) {
+        o += config_.needle.bevel_roll_deg;
+    }
+    (void)QtConcurrent::run([scenario, fps, offsets, depth_mm, calibration, done] {
         std::vector<std::vector<Eigen::Vector2d>> trajectories;
         QString error;
         try {
-            trajectories = simulatedPureInsertions(scenario, fps, count, depth_mm, calibration);
+            trajectories = simulatedPureInsertions(scenario, fps, offsets, depth_mm, calibration);
         } catch (const std::exception& e) {
             error = QString::fromStdString(e.what());
         }
@@ -78,44 +87,12 @@ void ConsoleCalibrationRig::runPureInsertions(int count, double depth_mm,
 }
 
 std::vector<std::vector<Eigen::Vector2d>> simulatedPureInsertions(
-    const Scenario& scenario, double fps, int count, double depth_mm,
-    const vision::CameraCalibration& calibration) {
-    if (!scenario.simulation) {
-        throw std::runtime_error("the scenario has no simulation block");
-    }
-    camera::SimulatedCamera camera(
-        camera::simulatedCameraFor(scenario, scenario.simulation->seed, fps));
-    const camera::PhantomScene phantom = camera::phantomSceneFor(scenario);
-    const vision::Rectifier rectifier(calibration.rectification());
-    const BoundingBox box = boundingBox(scenario.workspace.polygon);
-    const Eigen::Vector2d lo = box.min, hi = box.max;
-    const double kappa_true = std::abs(scenario.simulation->kappa_max_true_per_mm);
-    const double kappa_planned = std::abs(scenario.needle.kappa_max_per_mm);
+    const Scenario& scenario, double fps, const std::vector<double>& roll_offsets_deg,
+    double depth_mm, const vision::CameraCalibration& calibration) {
     std::vector<std::vector<Eigen::Vector2d>> trajectories;
-    cv::Mat rectified;
-    for (int i = 0; i < count; ++i) {
-        // Entries across the top, 20% to 80% of the width; each bends towards the middle
-        // (heading +y, a positive kappa turns towards -x).
-        const double f = count == 1 ? 0.5 : 0.2 + 0.6 * i / (count - 1);
-        camera::PureInsertionTruth truth;
-        truth.entry.position = {lo.x() + f * (hi.x() - lo.x()), scenario.entry.position.y()};
-        truth.entry.angle_rad = scenario.entry.angle_rad;
-        const double side = truth.entry.position.x() < 0.5 * (lo.x() + hi.x()) ? -1.0 : 1.0;
-        truth.kappa_per_mm = side * kappa_true;
-        truth.depth_mm = depth_mm;
-        camera::SimulatedPureInsertion insertion(camera, phantom, truth);
-        vision::TipTracker tracker({}, calibration.px_per_mm, truth.entry);
-        std::vector<Eigen::Vector2d> tips;
-        while (!insertion.done()) {
-            const camera::SimulatedPureInsertion::Step step = insertion.next();
-            rectifier.rectify(step.frame.image, rectified);
-            const vision::TipEstimate e = tracker.update(
-                rectified, vision::InsertionPrior{step.depth_increment_mm, side * kappa_planned});
-            if (e.found) {
-                tips.push_back(e.tip.position);
-            }
-        }
-        trajectories.push_back(std::move(tips));
+    for (camera::FilmedInsertion& f :
+         camera::filmPureInsertions(scenario, fps, roll_offsets_deg, depth_mm, calibration)) {
+        trajectories.push_back(std::move(f.tips_mm));
     }
     return trajectories;
 }

@@ -29,6 +29,9 @@ class ConsoleCalibrationRig : public widgets::CalibrationRig {
     QString pureInsertionsUnavailable() const override;
     void runPureInsertions(int count, double depth_mm, const vision::CameraCalibration& calibration,
                            TrajectoriesDone done) override;
+    void runRolledPureInsertions(const std::vector<double>& roll_offsets_deg, double depth_mm,
+                                 const vision::CameraCalibration& calibration,
+                                 TrajectoriesDone done) override;
 
   private:
     bool simulated() const { return config_.camera.source == CameraSource::Simulated; }
@@ -38,11 +41,12 @@ class ConsoleCalibrationRig : public widgets::CalibrationRig {
     Scenario scenario_;
 };
 
-// The tip trajectories of `count` simulated pure insertions of `depth_mm`, entries spread
-// across the top of the workspace, each curving towards the middle (blocking; run it off the
-// GUI thread).
+// The tip trajectories of simulated pure insertions of `depth_mm`, one per roll offset (deg,
+// on top of the rig's needle.bevel_roll_deg), entries spread across the top of the workspace,
+// each curving towards the middle (camera::filmPureInsertions; blocking, run it off the GUI
+// thread).
 std::vector<std::vector<Eigen::Vector2d>> simulatedPureInsertions(
-    const Scenario& scenario, double fps, int count, double depth_mm,
-    const vision::CameraCalibration& calibration);
+    const Scenario& scenario, double fps, const std::vector<double>& roll_offsets_deg,
+    double depth_mm, const vision::CameraCalibration& calibration);
 
 }  // namespace needlesteer::console

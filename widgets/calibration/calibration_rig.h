@@ -48,6 +48,13 @@ class CalibrationRig {
     virtual void runPureInsertions(int count, double depth_mm,
                                    const vision::CameraCalibration& calibration,
                                    TrajectoriesDone done) = 0;
+    // The same with the needle holder turned by a roll offset for each insertion (deg, one
+    // trajectory per offset, in order), for the bevel alignment (core/vision/bevel_alignment.h).
+    // The rig turns joint 6 by each offset on top of its configured needle.bevel_roll_deg.
+    virtual void runRolledPureInsertions(const std::vector<double>& roll_offsets_deg,
+                                         double depth_mm,
+                                         const vision::CameraCalibration& calibration,
+                                         TrajectoriesDone done) = 0;
 };
 
 }  // namespace needlesteer::widgets

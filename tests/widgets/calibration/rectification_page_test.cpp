@@ -30,6 +30,10 @@ class NoRig : public CalibrationRig {
                            TrajectoriesDone done) override {
         done({}, QStringLiteral("no rig"));
     }
+    void runRolledPureInsertions(const std::vector<double>&, double,
+                                 const vision::CameraCalibration&, TrajectoriesDone done) override {
+        done({}, QStringLiteral("no rig"));
+    }
 };
 
 // The paper's webcam (1403 px focal length) looking straight at the plane from 380 mm,
