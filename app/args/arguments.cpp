@@ -61,6 +61,7 @@ void Arguments::parse(const std::vector<std::string>& args) {
         } else {
             throw UsageError("option --" + name + " needs a value");
         }
+        repeated_[name].push_back(values_[name]);
     }
 }
 
@@ -74,6 +75,11 @@ std::optional<std::string> Arguments::value(const std::string& name) const {
         return std::nullopt;
     }
     return it->second;
+}
+
+std::vector<std::string> Arguments::values(const std::string& name) const {
+    const auto it = repeated_.find(name);
+    return it == repeated_.end() ? std::vector<std::string>{} : it->second;
 }
 
 double Arguments::number(const std::string& name, double fallback) const {

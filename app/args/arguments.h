@@ -29,7 +29,9 @@ class Arguments {
     void parse(const std::vector<std::string>& args);
 
     bool has(const std::string& name) const;
-    std::optional<std::string> value(const std::string& name) const;
+    std::optional<std::string> value(const std::string& name) const;  // the last one given
+    // Every value of an option given more than once, in order.
+    std::vector<std::string> values(const std::string& name) const;
     const std::vector<std::string>& positional() const { return positional_; }
 
     // Typed accessors: throw UsageError naming the option and the expected form.
@@ -51,6 +53,7 @@ class Arguments {
     std::map<std::string, Spec> specs_;
     std::vector<std::string> order_;
     std::map<std::string, std::string> values_;
+    std::map<std::string, std::vector<std::string>> repeated_;
     std::vector<std::string> positional_;
 };
 

@@ -29,6 +29,8 @@ const std::vector<Command>& commands() {
         {"track", "track the needle tip in a recorded video or image directory", runTrack},
         {"identify-curvature", "identify kappa_max from pure-insertion tip trajectories (CSV)",
          runIdentifyCurvature},
+        {"align-bevel", "find the bevel's roll in the holder from pure insertions at roll offsets",
+         runAlignBevel},
     };
     return table;
 }

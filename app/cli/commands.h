@@ -43,6 +43,7 @@ int runCalibrate(const std::vector<std::string>& args, std::ostream& out, std::o
 int runTrack(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int runIdentifyCurvature(const std::vector<std::string>& args, std::ostream& out,
                          std::ostream& err);
+int runAlignBevel(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 
 // Every command, in the order `--help` lists them (commands.cpp is the one table).
 const std::vector<Command>& commands();

@@ -3,7 +3,10 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "core/common/input_error.h"
+#include "core/vision/curvature_identification.h"
 
 // The bevel alignment of the calibration (section VI): "several insertions with 0% duty-cycle
 // ... adjusting the needle orientation up to a few degrees until it can be completely inserted
@@ -65,5 +68,19 @@ class InvalidBevelData : public InputError {
 // residual is too large comes back with valid = false and the reason (its numbers filled in).
 BevelAlignment alignBevel(const std::vector<RolledInsertion>& insertions,
                           const BevelAlignmentOptions& options = {});
+
+// The whole step from the tracked tip trajectories of the insertions, one per roll offset: a
+// circle fit per trajectory (fitInsertionArc), then alignBevel. A poor arc fit refuses the
+// alignment (valid = false, the reason naming the insertion): its curvature cannot be trusted
+// to a fraction of a percent. Throws InvalidTrajectory (naming the insertion, from 0) for a
+// trajectory no arc can be fitted to and InvalidBevelData as alignBevel does.
+struct BevelAlignmentRuns {
+    std::vector<InsertionArcFit> arcs;
+    BevelAlignment alignment;
+};
+BevelAlignmentRuns alignBevelFromTrajectories(
+    const std::vector<double>& roll_offsets_deg,
+    const std::vector<std::vector<Eigen::Vector2d>>& trajectories,
+    const BevelAlignmentOptions& options = {}, const CurvatureFitOptions& arc_options = {});
 
 }  // namespace needlesteer::vision

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -143,6 +144,59 @@ TEST(BevelAlignment, RefusesCurvaturesThatDoNotFollowTheCosine) {
               std::string::npos)
         << fit.reason;
     EXPECT_NE(fit.reason.find("expected at most 5 %"), std::string::npos) << fit.reason;
+}
+
+}  // namespace
+}  // namespace needlesteer::vision
+
+namespace needlesteer::vision {
+namespace {
+
+// The tracked tip of a 100 mm pure insertion with the bending plane tilted by m: the exact
+// projection (an ellipse arc), 1 mm apart, heading +y from (40, 5).
+std::vector<Eigen::Vector2d> projectedArc(double kappa, double m_deg) {
+    std::vector<Eigen::Vector2d> points;
+    const double c = std::cos(degToRad(m_deg));
+    for (int i = 0; i <= 100; ++i) {
+        const double s = i;
+        points.emplace_back(40.0 - c * (1.0 - std::cos(kappa * s)) / kappa,
+                            5.0 + std::sin(kappa * s) / kappa);
+    }
+    return points;
+}
+
+TEST(BevelAlignmentFromTrajectories, CorrectsTheProjectionsShapeToAHundredthOfADegree) {
+    // kappa 0.005 over 100 mm: the circle fit of the projection bends up to 2 % more than
+    // kappa cos m at m = 26 deg, which alone pulls phi = 6 deg towards 0 by several tenths.
+    const double kappa = 0.005, phi = 6.0;
+    std::vector<std::vector<Eigen::Vector2d>> trajectories;
+    std::vector<RolledInsertion> raw;
+    for (double t : kOffsets) {
+        trajectories.push_back(projectedArc(kappa, t + phi));
+        raw.push_back({t, fitInsertionArc(trajectories.back()).kappa_per_mm});
+    }
+    const double uncorrected = alignBevel(raw).misalignment_deg;
+    const BevelAlignmentRuns runs = alignBevelFromTrajectories(kOffsets, trajectories);
+    ASSERT_TRUE(runs.alignment.valid) << runs.alignment.reason;
+    std::printf("phi 6 deg: %.3f deg from the circle fits alone, %.3f deg corrected\n", uncorrected,
+                runs.alignment.misalignment_deg);
+    EXPECT_GT(std::abs(uncorrected - phi), 0.3);
+    EXPECT_NEAR(runs.alignment.misalignment_deg, phi, 0.01);
+    EXPECT_NEAR(runs.alignment.kappa_per_mm, kappa, 1e-3 * kappa);
+    EXPECT_EQ(runs.arcs.size(), 5U);
+}
+
+TEST(BevelAlignmentFromTrajectories, RefusesMismatchedOffsetsAndNamesABadTrajectory) {
+    std::vector<std::vector<Eigen::Vector2d>> trajectories(3, projectedArc(0.004, 0.0));
+    EXPECT_THROW((void)alignBevelFromTrajectories({-10.0, 10.0}, trajectories), InvalidBevelData);
+    trajectories[1].resize(2);
+    try {
+        (void)alignBevelFromTrajectories({-10.0, 0.0, 10.0}, trajectories);
+        ADD_FAILURE() << "accepted";
+    } catch (const InvalidTrajectory& e) {
+        EXPECT_EQ(e.index(), 1);
+        EXPECT_EQ(std::string(e.what()).rfind("insertion 2: ", 0), 0U) << e.what();
+    }
 }
 
 }  // namespace
