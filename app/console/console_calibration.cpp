@@ -1,6 +1,8 @@
 // The calibration wizard in the console (see console_calibration.h).
 #include "app/console/console_calibration.h"
 
+#include <cmath>
+
 #include "app/console/camera_pipeline.h"
 #include "app/console/log_panel.h"
 #include "core/session/session_files.h"
@@ -36,6 +38,8 @@ widgets::CalibrationWizard* ConsoleCalibration::show() {
             &widgets::CalibrationWizard::setLiveFrame);
     connect(wizard, &widgets::CalibrationWizard::calibrationSaved, this,
             &ConsoleCalibration::apply);
+    connect(wizard, &widgets::CalibrationWizard::bevelRollCorrected, this,
+            &ConsoleCalibration::applyBevelRoll);
     wizard_ = wizard;
     wizard->show();
     return wizard;
@@ -61,6 +65,23 @@ void ConsoleCalibration::apply(const QString& file, const vision::CameraCalibrat
                                     "Undo restores the previous value).")
                                      .arg(*kappa_max_per_mm, 0, 'g', 4));
     }
+}
+
+void ConsoleCalibration::applyBevelRoll(double correction_deg) {
+    // The rolled insertions ran on top of the configured roll: the correction adds to it.
+    const double roll = config_.needle.bevel_roll_deg + correction_deg;
+    if (!(std::abs(roll) <= 45.0)) {
+        log_.log(LogLevel::Warning,
+                 tr("Bevel alignment: the needle roll would be %1 deg, beyond the 45 deg a "
+                    "rig configuration takes; not stored. Remount the needle.")
+                     .arg(roll, 0, 'f', 2));
+        return;
+    }
+    config_.needle.bevel_roll_deg = roll;
+    log_.log(LogLevel::Info, tr("Bevel alignment: the needle roll (needle.bevel_roll_deg) is now "
+                                "%1 deg, in force from the next Start; save the settings to keep "
+                                "it.")
+                                 .arg(roll, 0, 'f', 2));
 }
 
 }  // namespace needlesteer::console

@@ -26,7 +26,8 @@ class LogPanel;
 // Tools > Calibrate camera: the calibration wizard over the console's camera thread,
 // non-modal to the procedure (the camera keeps running), and what a saved calibration changes
 // -- the camera's rectification at once, the configured calibration file (on a real camera),
-// and the scenario's natural curvature when the wizard identified one (undoable).
+// and the scenario's natural curvature when the wizard identified one (undoable), and the
+// rig's needle roll when the wizard aligned the bevel (the next Start uses it).
 class ConsoleCalibration : public QObject {
     Q_OBJECT
 
@@ -41,6 +42,7 @@ class ConsoleCalibration : public QObject {
   private:
     void apply(const QString& file, const vision::CameraCalibration& calibration,
                std::optional<double> kappa_max_per_mm);
+    void applyBevelRoll(double correction_deg);
 
     QWidget* window_;
     CameraPipeline& camera_;

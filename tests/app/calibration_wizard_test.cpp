@@ -11,6 +11,7 @@
 
 #include "app/console/main_window.h"
 #include "core/vision/calibration_file.h"
+#include "widgets/calibration/bevel_page.h"
 #include "widgets/calibration/board_page.h"
 #include "widgets/calibration/calibration_diagnostics.h"
 #include "widgets/calibration/curvature_page.h"
@@ -144,6 +145,20 @@ TEST_F(CalibrationWizardTest, WalksFromTheChessboardToASavedCalibrationInForce) 
     picture(wizard, "calibration-wizard-curvature.png");
     QTest::mouseClick(next(wizard), Qt::LeftButton);
 
+    // The bevel alignment on the simulated rig's camera: three rolled insertions.
+    ASSERT_EQ(wizard->currentId(), widgets::CalibrationWizard::kBevelPage);
+    widgets::BevelPage* bevel = wizard->bevelPage();
+    bevel->setOffsets(QStringLiteral("-20, 0, 20"));
+    QTest::mouseClick(bevel->findChild<QAbstractButton*>(QStringLiteral("runBevelInsertions")),
+                      Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(!bevel->running(), 120000);
+    ASSERT_TRUE(wizard->draft().bevel.has_value()) << bevel->resultText().toStdString();
+    const double correction = wizard->draft().bevel->correction_deg;
+    std::printf("bevel alignment: %s\n", bevel->resultText().toUtf8().constData());
+    EXPECT_LT(std::abs(correction), 3.0);  // the scenario's bevel sits within a few degrees
+    picture(wizard, "calibration-wizard-bevel-sim.png");
+    QTest::mouseClick(next(wizard), Qt::LeftButton);
+
     ASSERT_EQ(wizard->currentId(), widgets::CalibrationWizard::kSavePage);
     wizard->savePage()->setFile(QString::fromStdString(file.string()));
     QTest::mouseClick(wizard->button(QWizard::FinishButton), Qt::LeftButton);
@@ -163,6 +178,8 @@ TEST_F(CalibrationWizardTest, WalksFromTheChessboardToASavedCalibrationInForce) 
         window->camera()->calibration() && window->camera()->calibration()->rms_error_mm == rms,
         5000);
     EXPECT_DOUBLE_EQ(window->document()->scenario().needle.kappa_max_per_mm, kappa);
+    // The roll correction is in the rig configuration the next Start uses.
+    EXPECT_DOUBLE_EQ(window->rigConfig().needle.bevel_roll_deg, correction);
     window->document()->undoStack()->undo();  // and the operator can take it back
     EXPECT_DOUBLE_EQ(window->document()->scenario().needle.kappa_max_per_mm, 0.004);
 }
@@ -175,6 +192,7 @@ TEST_F(CalibrationWizardTest, AnUnwritableFileKeepsTheWizardOpenWithTheReason) {
     QTest::mouseClick(next(wizard), Qt::LeftButton);
     QTest::mouseClick(next(wizard), Qt::LeftButton);  // rectification accepted
     QTest::mouseClick(next(wizard), Qt::LeftButton);  // curvature skipped
+    QTest::mouseClick(next(wizard), Qt::LeftButton);  // bevel alignment skipped
     ASSERT_EQ(wizard->currentId(), widgets::CalibrationWizard::kSavePage);
     wizard->savePage()->setFile(QStringLiteral("/proc/needlesteer/calibration.json"));
     QTest::mouseClick(wizard->button(QWizard::FinishButton), Qt::LeftButton);

@@ -1,5 +1,6 @@
 #include "widgets/calibration/calibration_wizard.h"
 
+#include "widgets/calibration/bevel_page.h"
 #include "widgets/calibration/board_page.h"
 #include "widgets/calibration/curvature_page.h"
 #include "widgets/calibration/rectification_page.h"
@@ -22,10 +23,12 @@ CalibrationWizard::CalibrationWizard(CalibrationRig& rig, const QString& default
     board_page_ = new BoardPage(*this);
     rectification_page_ = new RectificationPage(*this);
     curvature_page_ = new CurvaturePage(*this);
+    bevel_page_ = new BevelPage(*this);
     save_page_ = new SavePage(*this, default_file);
     setPage(kBoardPage, board_page_);
     setPage(kRectificationPage, rectification_page_);
     setPage(kCurvaturePage, curvature_page_);
+    setPage(kBevelPage, bevel_page_);
     setPage(kSavePage, save_page_);
     resize(1100, 860);
 }
@@ -46,6 +49,9 @@ void CalibrationWizard::done(int result) {
             kappa = draft_.curvature->kappa_max_per_mm;
         }
         emit calibrationSaved(save_page_->file(), *draft_.calibration, kappa);
+        if (draft_.apply_bevel && draft_.bevel) {
+            emit bevelRollCorrected(draft_.bevel->correction_deg);
+        }
     }
     QWizard::done(result);
 }

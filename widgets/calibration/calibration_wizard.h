@@ -6,6 +6,7 @@
 #include <QWizard>
 #include <opencv2/core.hpp>
 
+#include "core/vision/bevel_alignment.h"
 #include "core/vision/camera_calibration.h"
 #include "core/vision/curvature_identification.h"
 #include "core/vision/plane_calibration.h"
@@ -14,13 +15,16 @@
 // The calibration wizard of the console (section VI-A, done inside the console instead of
 // offline in Matlab): lay a chessboard in the phantom plane and capture views of it; the
 // metric rectification homography, the resolution and the reprojection error are computed
-// and judged; a series of pure insertions identifies the natural curvature kappa_max; the
-// result is saved as a calibration file (`needlesteer.calibration/1`) and put in force.
+// and judged; a series of pure insertions identifies the natural curvature kappa_max; pure
+// insertions at a few holder roll offsets find the bevel's roll in the holder (section VI's
+// bevel alignment); the result is saved as a calibration file (`needlesteer.calibration/1`)
+// and put in force, the roll correction in the rig configuration.
 namespace needlesteer::widgets {
 
 class BoardPage;
 class RectificationPage;
 class CurvaturePage;
+class BevelPage;
 class SavePage;
 
 // What the pages build up, page by page.
@@ -35,13 +39,15 @@ struct CalibrationDraft {
     std::optional<vision::CameraCalibration> calibration;  // once the fit is accepted
     std::optional<vision::CurvatureIdentification> curvature;
     bool apply_curvature = true;
+    std::optional<vision::BevelAlignment> bevel;  // a valid alignment
+    bool apply_bevel = true;
 };
 
 class CalibrationWizard : public QWizard {
     Q_OBJECT
 
   public:
-    enum PageId { kBoardPage, kRectificationPage, kCurvaturePage, kSavePage };
+    enum PageId { kBoardPage, kRectificationPage, kCurvaturePage, kBevelPage, kSavePage };
 
     // `rig` must outlive the wizard. `default_file` is where the calibration is saved unless
     // the operator picks another file.
@@ -56,6 +62,7 @@ class CalibrationWizard : public QWizard {
     BoardPage* boardPage() const { return board_page_; }
     RectificationPage* rectificationPage() const { return rectification_page_; }
     CurvaturePage* curvaturePage() const { return curvature_page_; }
+    BevelPage* bevelPage() const { return bevel_page_; }
     SavePage* savePage() const { return save_page_; }
 
   public slots:
@@ -69,6 +76,9 @@ class CalibrationWizard : public QWizard {
     void calibrationSaved(const QString& file,
                           const needlesteer::vision::CameraCalibration& calibration,
                           std::optional<double> kappa_max_per_mm);
+    // With the calibration saved, the operator chose to store the bevel alignment's
+    // correction -phi (deg, on top of the roll the insertions were made with).
+    void bevelRollCorrected(double correction_deg);
 
   protected:
     void done(int result) override;
@@ -80,6 +90,7 @@ class CalibrationWizard : public QWizard {
     BoardPage* board_page_ = nullptr;
     RectificationPage* rectification_page_ = nullptr;
     CurvaturePage* curvature_page_ = nullptr;
+    BevelPage* bevel_page_ = nullptr;
     SavePage* save_page_ = nullptr;
 };
 
