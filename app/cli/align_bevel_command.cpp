@@ -169,6 +169,7 @@ Json toJson(const Inputs& in, const vision::BevelAlignmentRuns& r, double rig_ro
             run["file"] = in.files[i];
         }
         run["kappa_per_mm"] = r.arcs[i].kappa_per_mm;
+        run["in_plane_kappa_per_mm"] = std::abs(r.in_plane[i].kappa_per_mm);
         run["fitted_kappa_per_mm"] = f.seenKappaAt(in.offsets_deg[i]);
         run["residual_per_mm"] = f.residuals_per_mm.empty() ? 0.0 : f.residuals_per_mm[i];
         run["arc_rms_mm"] = r.arcs[i].rms_residual_mm;

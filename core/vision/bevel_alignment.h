@@ -75,7 +75,9 @@ BevelAlignment alignBevel(const std::vector<RolledInsertion>& insertions,
 // to a fraction of a percent. Throws InvalidTrajectory (naming the insertion, from 0) for a
 // trajectory no arc can be fitted to and InvalidBevelData as alignBevel does.
 struct BevelAlignmentRuns {
-    std::vector<InsertionArcFit> arcs;
+    std::vector<InsertionArcFit> arcs;      // the circle fit of each trajectory (kappa seen)
+    std::vector<RolledInsertion> in_plane;  // kappa seen over the projection's shape factor:
+                                            // what the cosine is fitted to
     BevelAlignment alignment;
 };
 BevelAlignmentRuns alignBevelFromTrajectories(

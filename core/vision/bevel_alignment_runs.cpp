@@ -82,6 +82,7 @@ BevelAlignmentRuns alignBevelFromTrajectories(
         measured.push_back({roll_offsets_deg[i], runs.arcs.back().kappa_per_mm});
     }
     runs.alignment = alignBevel(measured, options);
+    runs.in_plane = measured;
     // The projected arc is an ellipse (semi-axes 1/kappa along the heading, cos m / kappa
     // across), whose circle fit over the insertion bends slightly more than kappa cos m, by an
     // amount even in m: the peak of kappa cos(theta + phi) stays, but offsets on one side of it
@@ -101,6 +102,7 @@ BevelAlignmentRuns alignBevelFromTrajectories(
                                  static_cast<int>(trajectories[i].size()), arc_options);
         }
         runs.alignment = alignBevel(corrected, options);
+        runs.in_plane = corrected;
     }
     for (std::size_t i = 0; i < runs.arcs.size() && runs.alignment.valid; ++i) {
         if (runs.arcs[i].poor) {

@@ -97,6 +97,7 @@ inline const cli::Command* command(const std::string& name) {
         {"calibrate", "", cli::runCalibrate},
         {"track", "", cli::runTrack},
         {"identify-curvature", "", cli::runIdentifyCurvature},
+        {"align-bevel", "", cli::runAlignBevel},
     };
     for (const cli::Command& c : table) {
         if (name == c.name) {

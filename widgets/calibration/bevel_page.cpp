@@ -42,10 +42,8 @@ std::vector<double> parseOffsets(const QString& text) {
 BevelPage::BevelPage(CalibrationWizard& wizard) : QWizardPage(&wizard), wizard_(wizard) {
     setTitle(tr("Bevel alignment"));
     setSubTitle(
-        tr("Pure insertions with the needle holder turned by a few roll offsets: the camera "
-           "sees the curvature κ cos(θ + φ), largest when the bevel bends the needle in the "
-           "phantom's plane. The fit gives the bevel's roll φ in the holder; −φ is stored as "
-           "the rig's needle roll. Optional."));
+        tr("Pure insertions at a few holder roll offsets θ: the camera sees κ cos(θ + φ), "
+           "φ being the bevel's roll in the holder. Optional."));
     offsets_ = new QLineEdit(QStringLiteral("-20, -10, 0, 10, 20"), this);
     offsets_->setObjectName(QStringLiteral("bevelOffsets"));
     offsets_->setMaximumWidth(260);
@@ -64,14 +62,14 @@ BevelPage::BevelPage(CalibrationWizard& wizard) : QWizardPage(&wizard), wizard_(
     status_->setObjectName(QStringLiteral("bevelStatus"));
     status_->setWordWrap(true);
     plot_ = new BevelPlot(this);
-    table_ = new QTableWidget(0, 4, this);
-    table_->setHorizontalHeaderLabels(
-        {tr("θ (deg)"), tr("κ seen (1/mm)"), tr("κ fitted (1/mm)"), tr("Arc fit")});
+    table_ = new QTableWidget(0, 5, this);
+    table_->setHorizontalHeaderLabels({tr("θ (deg)"), tr("κ seen (1/mm)"), tr("κ in plane (1/mm)"),
+                                       tr("κ cos(θ + φ) (1/mm)"), tr("Arc fit")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setStretchLastSection(true);
     table_->verticalHeader()->setVisible(false);
     table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-    table_->setMaximumHeight(170);
+    table_->setMaximumHeight(200);
     apply_ = new QCheckBox(tr("Store −φ as the rig's needle roll (needle.bevel_roll_deg)"), this);
     apply_->setObjectName(QStringLiteral("applyBevelRoll"));
     apply_->setChecked(true);
@@ -149,16 +147,17 @@ void BevelPage::showResult(const std::vector<double>& offsets,
         return;
     }
     const vision::BevelAlignment& f = runs.alignment;
-    std::vector<vision::RolledInsertion> points;
     for (std::size_t i = 0; i < runs.arcs.size(); ++i) {
-        points.push_back({offsets[i], runs.arcs[i].kappa_per_mm});
         const int row = table_->rowCount();
         table_->insertRow(row);
         table_->setItem(row, 0, new QTableWidgetItem(QString::number(offsets[i], 'f', 1)));
         table_->setItem(
             row, 1,
             new QTableWidgetItem(QString::number(std::abs(runs.arcs[i].kappa_per_mm), 'f', 6)));
-        table_->setItem(row, 2,
+        table_->setItem(
+            row, 2,
+            new QTableWidgetItem(QString::number(std::abs(runs.in_plane[i].kappa_per_mm), 'f', 6)));
+        table_->setItem(row, 3,
                         new QTableWidgetItem(QString::number(f.seenKappaAt(offsets[i]), 'f', 6)));
         table_->setItem(
             row, 3,
@@ -166,7 +165,7 @@ void BevelPage::showResult(const std::vector<double>& offsets,
                 runs.arcs[i].poor ? tr("poor: %1").arg(QString::fromStdString(runs.arcs[i].flag))
                                   : tr("rms %1 mm").arg(runs.arcs[i].rms_residual_mm, 0, 'f', 3)));
     }
-    plot_->setData(points, f);
+    plot_->setData(runs.in_plane, f);
     if (!f.valid) {
         status_->setText(
             tr("Refused: %1. Run the insertions again.").arg(QString::fromStdString(f.reason)));

@@ -30,7 +30,7 @@ void BevelPlot::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().base());
-    const QRectF area = QRectF(rect()).adjusted(64.0, 14.0, -16.0, -36.0);
+    const QRectF area = QRectF(rect()).adjusted(78.0, 14.0, -16.0, -36.0);
     p.setPen(palette().color(QPalette::Mid));
     p.drawRect(area);
     if (points_.empty()) {
@@ -82,7 +82,7 @@ void BevelPlot::paintEvent(QPaintEvent*) {
     p.save();
     p.translate(12.0, area.center().y());
     p.rotate(-90.0);
-    p.drawText(QRectF(-60.0, -8.0, 120.0, 16.0), Qt::AlignCenter, tr("κ seen (1/mm)"));
+    p.drawText(QRectF(-60.0, -8.0, 120.0, 16.0), Qt::AlignCenter, tr("κ in plane (1/mm)"));
     p.restore();
 
     if (fit_) {
@@ -93,8 +93,11 @@ void BevelPlot::paintEvent(QPaintEvent*) {
             const QPointF q = px(t, fit_->seenKappaAt(t));
             i == 0 ? curve.moveTo(q) : curve.lineTo(q);
         }
+        p.save();
+        p.setClipRect(area);
         p.setPen(QPen(QColor(90, 170, 250), 2.0));
         p.drawPath(curve);
+        p.restore();
         // The peak, -phi: the roll the wizard stores.
         const double peak = fit_->correction_deg;
         if (peak >= t_lo && peak <= t_hi) {

@@ -8,8 +8,9 @@
 #include "core/vision/bevel_alignment.h"
 
 // The bevel alignment's evidence: the in-plane curvature each pure insertion showed against
-// the holder's roll offset, the fitted kappa cos(theta + phi) through them, and its peak at
-// theta = -phi (the roll that puts the bevel in the plane).
+// the holder's roll offset (corrected for the projection's shape, BevelAlignmentRuns::in_plane),
+// the fitted kappa cos(theta + phi) through them, and its peak at theta = -phi (the roll that puts
+// the bevel in the plane).
 namespace needlesteer::widgets {
 
 class BevelPlot : public QWidget {
