@@ -1,6 +1,7 @@
 #include "sim/closed_loop.h"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <thread>
 
@@ -10,6 +11,7 @@
 #include "core/geometry/clearance.h"
 #include "core/session/event_payloads.h"
 #include "hw/simulated/simulated_rig_factory.h"
+#include "sim/bevel_alignment_step.h"
 
 namespace needlesteer::sim {
 
@@ -171,6 +173,17 @@ ClosedLoop::ClosedLoop(const Scenario& scenario, const SimulationOptions& option
       operator_(operatorPolicy(scenario_), options.seed ^ 0x6f70657261746f72ULL),
       injections_(options.injections, options.seed) {
     RigConfig rig = options.rig;
+    if (options.align_bevel) {
+        const vision::BevelAlignment a =
+            alignBevelOnSimulatedCamera(scenario_, options.camera_fps, rig.needle.bevel_roll_deg);
+        if (a.valid && std::abs(rig.needle.bevel_roll_deg + a.correction_deg) <= 45.0) {
+            rig.needle.bevel_roll_deg += a.correction_deg;
+            result_.bevel_correction_deg = a.correction_deg;
+        } else {
+            result_.bevel_correction_deg = 0.0;
+            result_.bevel_alignment_refused = a.valid ? "the roll would pass 45 deg" : a.reason;
+        }
+    }
     if (!options.rig_duty_cycle_overrides_scenario) {
         rig.duty_cycle.omega_ref_deg_s = scenario_.duty_cycle.omega_ref_deg_s;
         rig.duty_cycle.delta_s_mm = scenario_.duty_cycle.delta_s_mm;

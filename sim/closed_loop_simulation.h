@@ -92,6 +92,11 @@ struct SimulationOptions {
     // simulation.tissue turns some off; the ideal needle without a simulation block) and the
     // measured arm. Set: exactly these effects on, with the scenario's parameters.
     std::optional<WorldEffects> effects;
+    // Before the insertion, run the bevel alignment on this run's simulated camera
+    // (sim/bevel_alignment_step.h) and configure its correction on top of
+    // rig.needle.bevel_roll_deg, as the wizard does. Off by default: `simulate` then measures
+    // the world as configured.
+    bool align_bevel = false;
 };
 
 // One millimetre of insertion, for the plots of docs/results.md.
@@ -114,6 +119,10 @@ struct SimulationResult {
     // in the tissue (less than the robot's depth when it slips).
     double out_of_plane_mm = 0.0;
     double arc_length_mm = 0.0;
+    // With SimulationOptions::align_bevel: the correction configured (deg; 0 and the reason
+    // when the alignment was refused).
+    std::optional<double> bevel_correction_deg;
+    std::string bevel_alignment_refused;
     bool reached = false;  // within the target radius
     int updates = 0;       // tip feedbacks given to the replanner
     int replans = 0;       // replanner results that changed the plan

@@ -44,7 +44,7 @@ Arguments alignArguments() {
              "OFFSET_DEG:TRAJECTORY.csv, one per pure insertion (give it 3 times or more): the "
              "holder's roll offset and the tracked tip (x_mm,y_mm per line)")
         .option("simulate", true, "SCENARIO.json: film the pure insertions on the simulated rig")
-        .option("offsets", true, "with --simulate: roll offsets in deg (default -20,-10,0,10,20)")
+        .option("offsets", true, "with --simulate: roll offsets in deg (default -30,-15,0,15,30)")
         .option("seed", true, "with --simulate: the draw of the scenario's laws (default its own)")
         .option("depth", true, "with --simulate: depth of each insertion, mm (default 100)")
         .option("fps", true, "with --simulate: the camera's frame rate (default 30)")
@@ -95,7 +95,7 @@ void simulate(const Arguments& a, double rig_roll_deg, Inputs& in) {
     const double fps = a.number("fps", 30.0, closedRange(1.0, 240.0));
     const double depth = a.number("depth", 100.0, closedRange(20.0, 250.0));
     in.offsets_deg = a.has("offsets") ? a.numberList("offsets")
-                                      : std::vector<double>{-20.0, -10.0, 0.0, 10.0, 20.0};
+                                      : std::vector<double>{-30.0, -15.0, 0.0, 15.0, 30.0};
     for (double o : in.offsets_deg) {
         if (std::abs(o + rig_roll_deg) > 90.0) {
             throw UsageError("option --offsets: " + std::to_string(o) +

@@ -74,6 +74,9 @@ Arguments simulateArguments() {
                 "the simulated world's effects: ideal (none), all, or a list of torsion, slip, "
                 "misalignment, regions, arm, laws (per-run draws), webcam (default: the "
                 "scenario's simulation block and the measured arm; docs/simulation.md)")
+        .option("align-bevel", false,
+                "run the bevel alignment on each run's simulated camera first and configure its "
+                "correction (needle.bevel_roll_deg)")
         .option("help", false, "show this help");
     return a;
 }
@@ -86,7 +89,7 @@ nlohmann::json drawnJson(const std::vector<DrawnValue>& drawn) {
     return out;
 }
 
-nlohmann::json toJson(long run, const sim::SimulationResult& r) {
+nlohmann::json runJson(long run, const sim::SimulationResult& r) {
     return {{"run", run},
             {"feedback", sim::toString(r.feedback)},
             {"seed", r.seed},
@@ -110,6 +113,17 @@ nlohmann::json toJson(long run, const sim::SimulationResult& r) {
             {"stop_cycles", r.stop_cycles},
             {"hold_joint_motion_deg", r.hold_joint_motion_deg},
             {"hold_depth_change_mm", r.hold_depth_change_mm}};
+}
+
+nlohmann::json toJson(long run, const sim::SimulationResult& r) {
+    nlohmann::json j = runJson(run, r);
+    if (r.bevel_correction_deg) {
+        j["bevel_correction_deg"] = *r.bevel_correction_deg;
+        if (!r.bevel_alignment_refused.empty()) {
+            j["bevel_alignment_refused"] = r.bevel_alignment_refused;
+        }
+    }
+    return j;
 }
 
 }  // namespace
@@ -170,6 +184,7 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
         }
         options.seed = static_cast<std::uint64_t>(seed);
         options.realtime = a.has("realtime");
+        options.align_bevel = a.has("align-bevel");
         if (a.has("plot")) {
             plot_path = *a.value("plot");
             std::vector<std::string> inputs = a.positional();

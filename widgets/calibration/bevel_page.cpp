@@ -44,7 +44,7 @@ BevelPage::BevelPage(CalibrationWizard& wizard) : QWizardPage(&wizard), wizard_(
     setSubTitle(
         tr("Pure insertions at a few holder roll offsets θ: the camera sees κ cos(θ + φ), "
            "φ being the bevel's roll in the holder. Optional."));
-    offsets_ = new QLineEdit(QStringLiteral("-20, -10, 0, 10, 20"), this);
+    offsets_ = new QLineEdit(QStringLiteral("-30, -15, 0, 15, 30"), this);
     offsets_->setObjectName(QStringLiteral("bevelOffsets"));
     offsets_->setMaximumWidth(260);
     depth_ = new QDoubleSpinBox(this);

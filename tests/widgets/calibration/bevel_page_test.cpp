@@ -81,7 +81,7 @@ struct Fixture {
 TEST(BevelPage, FindsTheRollAndShowsTheFittedCosine) {
     Fixture f;
     f.run();
-    EXPECT_EQ(f.rig.offsets_asked, (std::vector<double>{-20.0, -10.0, 0.0, 10.0, 20.0}));
+    EXPECT_EQ(f.rig.offsets_asked, (std::vector<double>{-30.0, -15.0, 0.0, 15.0, 30.0}));
     ASSERT_TRUE(f.wizard.draft().bevel.has_value()) << f.page->resultText().toStdString();
     const vision::BevelAlignment& b = *f.wizard.draft().bevel;
     std::printf("%s\n", f.page->resultText().toUtf8().constData());
