@@ -160,7 +160,7 @@ void BevelPage::showResult(const std::vector<double>& offsets,
         table_->setItem(row, 3,
                         new QTableWidgetItem(QString::number(f.seenKappaAt(offsets[i]), 'f', 6)));
         table_->setItem(
-            row, 3,
+            row, 4,
             new QTableWidgetItem(
                 runs.arcs[i].poor ? tr("poor: %1").arg(QString::fromStdString(runs.arcs[i].flag))
                                   : tr("rms %1 mm").arg(runs.arcs[i].rms_residual_mm, 0, 'f', 3)));

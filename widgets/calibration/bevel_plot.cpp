@@ -30,7 +30,7 @@ void BevelPlot::paintEvent(QPaintEvent*) {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
     p.fillRect(rect(), palette().base());
-    const QRectF area = QRectF(rect()).adjusted(78.0, 14.0, -16.0, -36.0);
+    const QRectF area = QRectF(rect()).adjusted(92.0, 14.0, -16.0, -36.0);
     p.setPen(palette().color(QPalette::Mid));
     p.drawRect(area);
     if (points_.empty()) {
@@ -80,9 +80,9 @@ void BevelPlot::paintEvent(QPaintEvent*) {
     p.drawText(QRectF(area.left(), area.bottom() + 18.0, area.width(), 16.0), Qt::AlignCenter,
                tr("holder roll offset θ"));
     p.save();
-    p.translate(12.0, area.center().y());
+    p.translate(11.0, area.center().y());
     p.rotate(-90.0);
-    p.drawText(QRectF(-60.0, -8.0, 120.0, 16.0), Qt::AlignCenter, tr("κ in plane (1/mm)"));
+    p.drawText(QRectF(-90.0, -8.0, 180.0, 16.0), Qt::AlignCenter, tr("κ in plane (1/mm)"));
     p.restore();
 
     if (fit_) {

@@ -6,6 +6,7 @@
 
 #include <QDir>
 #include <QSignalSpy>
+#include <QTableWidget>
 #include <QTest>
 #include <QTimer>
 
@@ -90,6 +91,13 @@ TEST(BevelPage, FindsTheRollAndShowsTheFittedCosine) {
     EXPECT_NEAR(b.kappa_per_mm, kKappa, 0.02 * kKappa);
     EXPECT_NE(f.page->resultText().indexOf(QStringLiteral("the correction −φ = ")), -1);
     EXPECT_TRUE(f.page->isComplete());
+    // The table: offset, seen, in plane, fitted, the arc fit.
+    const auto* table = f.page->findChild<QTableWidget*>();
+    ASSERT_NE(table, nullptr);
+    ASSERT_EQ(table->rowCount(), 5);
+    EXPECT_EQ(table->item(4, 0)->text(), QStringLiteral("30.0"));
+    EXPECT_NEAR(table->item(4, 3)->text().toDouble(), b.seenKappaAt(30.0), 1e-6);
+    EXPECT_TRUE(table->item(4, 4)->text().startsWith(QStringLiteral("rms ")));
     // The page with its plot, for the docs and for a look (NEEDLESTEER_SCREENSHOT_DIR).
     f.wizard.setStartId(CalibrationWizard::kBevelPage);
     f.wizard.show();
