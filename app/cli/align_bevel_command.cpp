@@ -243,6 +243,14 @@ int runAlignBevel(const std::vector<std::string>& args, std::ostream& out, std::
                 "expected either --run OFFSET_DEG:FILE.csv (3 or more) or --simulate "
                 "SCENARIO.json");
         }
+        if (a.has("run")) {
+            for (const char* option : {"offsets", "seed", "depth", "fps"}) {
+                if (a.has(option)) {
+                    throw UsageError(std::string("option --") + option +
+                                     " is for --simulate; with --run each file gives its offset");
+                }
+            }
+        }
         std::vector<std::string> inputs;
         if (const auto config = a.value("config")) {
             try {

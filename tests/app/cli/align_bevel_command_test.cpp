@@ -165,6 +165,9 @@ TEST(AlignBevelCommand, BadInputIsStatusTwoWithTheReason) {
     EXPECT_NE(r.err.find("expected either --run"), std::string::npos) << r.err;
     r = run(plus(runs(dir, 3.0), {"--simulate", "x.json"}));
     EXPECT_EQ(r.status, 2);
+    r = run(plus(runs(dir, 3.0), {"--offsets", "-10,0,10"}));
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("option --offsets is for --simulate"), std::string::npos) << r.err;
     r = run({"--simulate", NEEDLESTEER_SOURCE_DIR "/resources/scenarios/paper-single-arc.json",
              "--offsets", "-20,zero,20"});
     EXPECT_EQ(r.status, 2);
