@@ -87,7 +87,10 @@ void BevelPage::initializePage() {
     const QString unavailable = wizard_.rig().pureInsertionsUnavailable();
     run_->setEnabled(unavailable.isEmpty());
     if (!unavailable.isEmpty()) {
-        status_->setText(unavailable);
+        status_->setText(unavailable +
+                         tr(" For the bevel alignment: record one pure insertion per holder roll "
+                            "offset and run needlesteer align-bevel --run OFFSET_DEG:FILE.csv "
+                            "... --write-rig RIG.json."));
     } else if (!wizard_.draft().bevel) {
         status_->setText(tr("Clear the phantom's path, then run the insertions."));
     }

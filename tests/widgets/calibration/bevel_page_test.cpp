@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <random>
 
+#include <QAbstractButton>
 #include <QDir>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -36,7 +37,8 @@ class RolledRig : public CalibrationRig {
     void setLiveFramesWanted(bool) override {}
     bool canShowChessboard() const override { return false; }
     void showChessboard(bool) override {}
-    QString pureInsertionsUnavailable() const override { return {}; }
+    QString unavailable;  // a real rig's reason
+    QString pureInsertionsUnavailable() const override { return unavailable; }
     void runPureInsertions(int, double, const vision::CameraCalibration&,
                            TrajectoriesDone done) override {
         done({}, QStringLiteral("not in this test"));
@@ -142,6 +144,21 @@ TEST(BevelPage, TooFewOrUnreadableOffsetsAreRefusedWithTheReason) {
     EXPECT_NE(f.page->resultText().indexOf(QStringLiteral("expected at least 3")), -1)
         << f.page->resultText().toStdString();
     EXPECT_FALSE(f.wizard.draft().bevel.has_value());
+}
+
+TEST(BevelPage, ARigThatCannotInsertSaysHowToAlignFromTheCommandLine) {
+    Fixture f;
+    f.rig.unavailable = QStringLiteral(
+        "Pure insertions are driven from the wizard on the "
+        "simulated rig only.");
+    f.page->initializePage();
+    EXPECT_FALSE(
+        f.page->findChild<QAbstractButton*>(QStringLiteral("runBevelInsertions"))->isEnabled());
+    EXPECT_NE(f.page->resultText().indexOf(QStringLiteral("simulated rig only. For the bevel "
+                                                          "alignment: record one pure insertion")),
+              -1)
+        << f.page->resultText().toStdString();
+    EXPECT_NE(f.page->resultText().indexOf(QStringLiteral("needlesteer align-bevel --run")), -1);
 }
 
 }  // namespace
