@@ -1,5 +1,7 @@
 #include "app/console/settings_dialog.h"
 
+#include <string>
+
 #include <QComboBox>
 #include <QDialogButtonBox>
 #include <QDoubleSpinBox>
@@ -14,6 +16,8 @@
 #include <QSpinBox>
 #include <QTabWidget>
 #include <QVBoxLayout>
+
+#include "core/arm/shipped_arms.h"
 
 namespace needlesteer::console {
 
@@ -57,6 +61,12 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     camera_height_ = new QSpinBox(camera);
     camera_height_->setRange(120, 4320);
     camera_fps_ = spin(camera, 1, 240, 1, tr(" fps"));
+    camera_latency_ = spin(camera, 0, 2000, 0, tr(" ms"));
+    camera_latency_->setObjectName(QStringLiteral("cameraLatency"));
+    camera_latency_->setToolTip(
+        tr("A camera device's exposure-to-delivery delay: the tracker takes the robot's depth "
+           "at the exposure. 0: not compensated. Measure it by filming a millisecond clock "
+           "on the screen."));
     camera_calibration_ = new QLineEdit(camera);
     camera_calibration_->setPlaceholderText(tr("none (simulated camera: exact)"));
     tracking_ = new QComboBox(camera);
@@ -72,6 +82,7 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     cf->addRow(tr("Resolution"),
                row(camera, {camera_width_, new QLabel(QStringLiteral("×")), camera_height_}));
     cf->addRow(tr("Frame rate"), camera_fps_);
+    cf->addRow(tr("Latency"), camera_latency_);
     cf->addRow(tr("Calibration file"), camera_calibration_);
     cf->addRow(tr("Tip feedback"), tracking_);
     cf->addRow(tr("When frames stop"), stall_policy_);
@@ -86,6 +97,31 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     address_ = new QLineEdit(robot);
     address_->setPlaceholderText(QStringLiteral("host:port"));
     rf->addRow(tr("Backend"), backend_);
+    plugin_ = new QLineEdit(robot);
+    plugin_->setObjectName(QStringLiteral("plugin"));
+    plugin_->setPlaceholderText(tr("the driver's shared library (backend \"plugin\")"));
+    plugin_->setToolTip(
+        tr("A robot driver built against hw/robot/robot_plugin.h "
+           "(docs/robots.md); loaded at each Start"));
+    rf->addRow(tr("Robot plugin"), plugin_);
+    plugin_options_ = new QLineEdit(robot);
+    plugin_options_->setObjectName(QStringLiteral("pluginOptions"));
+    plugin_options_->setPlaceholderText(tr("none"));
+    plugin_options_->setToolTip(tr("Handed to the plugin as it is created (an address, a port)"));
+    rf->addRow(tr("Plugin options"), plugin_options_);
+    arm_ = new QComboBox(robot);
+    arm_->setObjectName(QStringLiteral("arm"));
+    for (const std::string& name : armChoiceNames()) {
+        arm_->addItem(QString::fromStdString(name));
+    }
+    arm_->setToolTip(
+        tr("The arm's kinematics: the built-in Viper s650, a shipped URDF, or "
+           "\"urdf\" with the file below (docs/robots.md)"));
+    rf->addRow(tr("Arm"), arm_);
+    urdf_ = new QLineEdit(robot);
+    urdf_->setObjectName(QStringLiteral("urdf"));
+    urdf_->setPlaceholderText(tr("for arm \"urdf\""));
+    rf->addRow(tr("URDF file"), urdf_);
     rf->addRow(tr("Controller address"), address_);
     token_file_ = new QLineEdit(robot);
     token_file_->setPlaceholderText(tr("none (a controller on this computer)"));
@@ -117,6 +153,12 @@ SettingsDialog::SettingsDialog(const RigConfig& config, const QString& config_pa
     tool_grid->addWidget(new QLabel(tr("rotation")), 2, 0);
     rf->addRow(tr("Needle holder (in the flange frame)"), new QWidget(robot));
     rf->addRow(tool_grid);
+    bevel_roll_ = spin(robot, -45, 45, 2, tr("°"));
+    bevel_roll_->setObjectName(QStringLiteral("bevelRoll"));
+    bevel_roll_->setToolTip(
+        tr("needle.bevel_roll_deg: the bevel's roll in the holder that the duty cycling turns "
+           "out, as the calibration wizard's Bevel alignment found it"));
+    rf->addRow(tr("Bevel roll correction"), bevel_roll_);
     tabs->addTab(robot, tr("Robot"));
 
     auto* control = new QWidget(tabs);
@@ -199,6 +241,7 @@ void SettingsDialog::load(const RigConfig& c) {
     camera_width_->setValue(c.camera.width);
     camera_height_->setValue(c.camera.height);
     camera_fps_->setValue(c.camera.fps);
+    camera_latency_->setValue(c.camera.latency_ms);
     camera_calibration_->setText(QString::fromStdString(c.camera.calibration_file));
     tracking_->setCurrentIndex(static_cast<int>(c.camera.tip_tracking));
     stall_policy_->setCurrentIndex(static_cast<int>(c.camera.stall_policy));
@@ -207,6 +250,12 @@ void SettingsDialog::load(const RigConfig& c) {
     token_file_->setText(QString::fromStdString(c.robot.controller_token_file));
     slicer_listen_->setText(QString::fromStdString(c.slicer.listen));
     sim_speed_->setValue(c.robot.simulation_speed);
+    plugin_->setText(QString::fromStdString(c.robot.plugin));
+    plugin_options_->setText(QString::fromStdString(c.robot.plugin_options));
+    const int arm = arm_->findText(QString::fromStdString(c.robot.arm.arm));
+    arm_->setCurrentIndex(arm >= 0 ? arm : 0);
+    urdf_->setText(QString::fromStdString(c.robot.arm.urdf_path));
+    bevel_roll_->setValue(c.needle.bevel_roll_deg);
     for (std::size_t i = 0; i < 3; ++i) {
         tool_translation_[i]->setValue(c.needle_holder.translation_mm[i]);
         tool_rotation_[i]->setValue(c.needle_holder.rotation_deg[i]);
@@ -236,6 +285,7 @@ RigConfig SettingsDialog::edited() const {
     c.camera.width = camera_width_->value();
     c.camera.height = camera_height_->value();
     c.camera.fps = camera_fps_->value();
+    c.camera.latency_ms = camera_latency_->value();
     c.camera.calibration_file = camera_calibration_->text().trimmed().toStdString();
     c.camera.tip_tracking = static_cast<TipTracking>(tracking_->currentIndex());
     c.camera.stall_policy = static_cast<CameraStallPolicy>(stall_policy_->currentIndex());
@@ -244,6 +294,11 @@ RigConfig SettingsDialog::edited() const {
     c.robot.controller_token_file = token_file_->text().trimmed().toStdString();
     c.slicer.listen = slicer_listen_->text().trimmed().toStdString();
     c.robot.simulation_speed = sim_speed_->value();
+    c.robot.plugin = plugin_->text().trimmed().toStdString();
+    c.robot.plugin_options = plugin_options_->text().toStdString();
+    c.robot.arm.arm = arm_->currentText().toStdString();
+    c.robot.arm.urdf_path = urdf_->text().trimmed().toStdString();
+    c.needle.bevel_roll_deg = bevel_roll_->value();
     for (std::size_t i = 0; i < 3; ++i) {
         c.needle_holder.translation_mm[i] = tool_translation_[i]->value();
         c.needle_holder.rotation_deg[i] = tool_rotation_[i]->value();

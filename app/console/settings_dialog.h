@@ -35,7 +35,7 @@ class SettingsDialog : public QDialog {
   private:
     RigConfig edited() const;
     void load(const RigConfig& config);
-    RigConfig loaded_;  // the keys the dialog does not show (robot.arm, robot.plugin, ...)
+    RigConfig loaded_;  // the keys the dialog does not show (robot.base_link, camera.simulated...)
 
     QString config_path_;
     QComboBox* camera_source_ = nullptr;
@@ -44,6 +44,7 @@ class SettingsDialog : public QDialog {
     QSpinBox* camera_width_ = nullptr;
     QSpinBox* camera_height_ = nullptr;
     QDoubleSpinBox* camera_fps_ = nullptr;
+    QDoubleSpinBox* camera_latency_ = nullptr;
     QLineEdit* camera_calibration_ = nullptr;
     QComboBox* tracking_ = nullptr;
     QComboBox* backend_ = nullptr;
@@ -52,6 +53,11 @@ class SettingsDialog : public QDialog {
     QLineEdit* slicer_listen_ = nullptr;
     QLineEdit* address_ = nullptr;
     QDoubleSpinBox* sim_speed_ = nullptr;
+    QLineEdit* plugin_ = nullptr;
+    QLineEdit* plugin_options_ = nullptr;
+    QComboBox* arm_ = nullptr;
+    QLineEdit* urdf_ = nullptr;
+    QDoubleSpinBox* bevel_roll_ = nullptr;
     std::array<QDoubleSpinBox*, 3> tool_translation_{};
     std::array<QDoubleSpinBox*, 3> tool_rotation_{};
     // Rows tilt (beta), lateral (x, y), depth (nu); columns Kp, Ki, Kd.

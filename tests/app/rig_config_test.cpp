@@ -2,6 +2,9 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
 
 #include "app/args/arguments.h"
 #include "app/console/console_options.h"
@@ -241,6 +244,37 @@ TEST(SettingsDialog, OkWithoutEditsGivesBackEveryKey) {
     QString error;
     ASSERT_TRUE(dialog.validate(back, error)) << error.toStdString();
     EXPECT_EQ(writeRigConfig(back), writeRigConfig(c));
+}
+
+// The keys a lab sets when it brings up its own arm and webcam are in the dialog too: the
+// driver plugin and its options, the arm, the camera's latency, the bevel's roll correction.
+TEST(SettingsDialog, ThePluginTheArmTheLatencyAndTheBevelRollAreEdited) {
+    RigConfig c;
+    c.robot.arm.arm = "ur5e";
+    c.needle_holder = needleHolderDefault(c.robot.arm);
+    SettingsDialog dialog(c, QString());
+    auto* backend = dialog.findChild<QComboBox*>();
+    ASSERT_NE(backend, nullptr);
+    dialog.findChild<QLineEdit*>(QStringLiteral("plugin"))->setText(QStringLiteral("/opt/arm.so"));
+    dialog.findChild<QLineEdit*>(QStringLiteral("pluginOptions"))
+        ->setText(QStringLiteral("address=10.0.0.9"));
+    dialog.findChild<QDoubleSpinBox*>(QStringLiteral("cameraLatency"))->setValue(95.0);
+    dialog.findChild<QDoubleSpinBox*>(QStringLiteral("bevelRoll"))->setValue(-4.25);
+    auto* arm = dialog.findChild<QComboBox*>(QStringLiteral("arm"));
+    ASSERT_NE(arm, nullptr);
+    EXPECT_EQ(arm->currentText(), QStringLiteral("ur5e"));  // loaded from the configuration
+    RigConfig back;
+    QString error;
+    ASSERT_TRUE(dialog.validate(back, error)) << error.toStdString();
+    EXPECT_EQ(back.robot.plugin, "/opt/arm.so");
+    EXPECT_EQ(back.robot.plugin_options, "address=10.0.0.9");
+    EXPECT_EQ(back.robot.arm.arm, "ur5e");
+    EXPECT_DOUBLE_EQ(back.camera.latency_ms, 95.0);
+    EXPECT_DOUBLE_EQ(back.needle.bevel_roll_deg, -4.25);
+    // Arm "urdf" without its file: refused, naming the key, as the file reader does.
+    arm->setCurrentText(QStringLiteral("urdf"));
+    EXPECT_FALSE(dialog.validate(back, error));
+    EXPECT_NE(error.indexOf(QStringLiteral("robot.urdf")), -1) << error.toStdString();
 }
 
 }  // namespace
