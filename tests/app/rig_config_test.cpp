@@ -1,3 +1,4 @@
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -5,6 +6,7 @@
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
+#include <QTabWidget>
 
 #include "app/args/arguments.h"
 #include "app/console/console_options.h"
@@ -263,6 +265,14 @@ TEST(SettingsDialog, ThePluginTheArmTheLatencyAndTheBevelRollAreEdited) {
     auto* arm = dialog.findChild<QComboBox*>(QStringLiteral("arm"));
     ASSERT_NE(arm, nullptr);
     EXPECT_EQ(arm->currentText(), QStringLiteral("ur5e"));  // loaded from the configuration
+    // With NEEDLESTEER_SCREENSHOT_DIR set, the Robot tab is saved there as a picture.
+    if (const char* dir = std::getenv("NEEDLESTEER_SCREENSHOT_DIR")) {
+        if (auto* tabs = dialog.findChild<QTabWidget*>()) {
+            tabs->setCurrentIndex(1);
+        }
+        dialog.adjustSize();
+        dialog.grab().save(QString::fromLocal8Bit(dir) + QStringLiteral("/settings-robot.png"));
+    }
     RigConfig back;
     QString error;
     ASSERT_TRUE(dialog.validate(back, error)) << error.toStdString();
