@@ -4,6 +4,7 @@
 #include <algorithm>
 
 #include <QDockWidget>
+#include <QEvent>
 #include <QGuiApplication>
 #include <QMainWindow>
 #include <QScreen>
@@ -19,6 +20,38 @@ namespace needlesteer::console {
 
 namespace {
 
+// Keeps a scroll area at least as wide as its content needs: the content's minimum width grows
+// after the console's style sheet is applied (the values' monospace font) and when a value's
+// text gets longer, and a narrower dock would cut the values off on the right.
+class FitDockToContent : public QObject {
+  public:
+    FitDockToContent(QScrollArea* scroll, QWidget* content)
+        : QObject(scroll), scroll_(scroll), content_(content) {
+        content->installEventFilter(this);
+        fit();
+    }
+    bool eventFilter(QObject* watched, QEvent* event) override {
+        if (watched == content_ &&
+            (event->type() == QEvent::LayoutRequest || event->type() == QEvent::Polish ||
+             event->type() == QEvent::StyleChange || event->type() == QEvent::FontChange)) {
+            fit();
+        }
+        return false;
+    }
+
+  private:
+    void fit() {
+        const int width = content_->minimumSizeHint().width() +
+                          scroll_->verticalScrollBar()->sizeHint().width() +
+                          2 * scroll_->frameWidth();
+        if (width != scroll_->minimumWidth()) {
+            scroll_->setMinimumWidth(width);
+        }
+    }
+    QScrollArea* scroll_;
+    QWidget* content_;
+};
+
 // A dock whose content scrolls up and down when the dock is lower than the content's own
 // minimum height: the docks' minimum heights no longer add up to more than a laptop screen.
 // Its width stays the content's (a panel squeezed sideways is unreadable).
@@ -29,8 +62,7 @@ QDockWidget* scrollingDock(QMainWindow& window, const QString& title, const char
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-    scroll->setMinimumWidth(content->minimumSizeHint().width() +
-                            scroll->verticalScrollBar()->sizeHint().width());
+    new FitDockToContent(scroll, content);
     auto* dock = new QDockWidget(title, &window);
     dock->setObjectName(QString::fromLatin1(name));
     dock->setWidget(scroll);

@@ -120,6 +120,7 @@ QLabel* ProcedurePanel::addRow(QGridLayout* grid, const QString& name, const QSt
     const int row = grid->rowCount();
     auto* c = new QLabel(caption, this);
     c->setProperty("role", QStringLiteral("caption"));
+    c->setWordWrap(true);  // a long caption takes two lines, the value keeps its width
     auto* v = new QLabel(QStringLiteral("—"), this);
     v->setProperty("role", QStringLiteral("value"));
     v->setObjectName(name);
