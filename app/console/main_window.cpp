@@ -6,6 +6,7 @@
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include "app/console/console_bars.h"
 #include "app/console/console_docks.h"
 #include "app/console/operator_journal.h"
 #include "core/common/version.h"
@@ -38,8 +39,10 @@ MainWindow::MainWindow(ConsoleParts parts, QWidget* parent)
     display_ = new InsertionDisplay({procedure_, &document_, parts_.config.get(), view_, panel_,
                                      dc_plot_, error_plots_, camera_, slicer_, probe_},
                                     this);
-    buildMenus();
-    buildToolBars();
+    const ConsoleBars bars = buildConsoleBars(
+        *this, [this](const QString& name) { return action(name); }, tool_group_);
+    files_->setRecentMenu(bars.recent);
+    stop_button_ = bars.stop_button;
     connectProcedure();
 
     rig_label_ = new QLabel(parts_.rig_summary, this);

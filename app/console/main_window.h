@@ -80,8 +80,6 @@ class MainWindow : public QMainWindow {
     void logStartup();
     void buildActions();
     void buildToolActions();
-    void buildMenus();
-    void buildToolBars();
     void connectProcedure();
     void connectSessionRecord();
     void connectControllerLink();

@@ -1,14 +1,9 @@
-// MainWindow's actions, menus and toolbars, and the run controls' enabled states.
+// MainWindow's actions and the run controls' enabled states (the menus and toolbars that show
+// them: console_bars.cpp).
 #include <QAction>
-#include <QDockWidget>
 #include <QLabel>
-#include <QMenu>
-#include <QMenuBar>
-#include <QToolBar>
-#include <QToolButton>
 
 #include "app/console/main_window.h"
-#include "widgets/common/console_style.h"
 #include "widgets/view/tool_icons.h"
 
 namespace needlesteer::console {
@@ -156,84 +151,6 @@ void MainWindow::buildToolActions() {
         }
         tool_label_->setText(widgets::toolName(tool));
     });
-}
-
-void MainWindow::buildMenus() {
-    QMenu* file = menuBar()->addMenu(tr("&File"));
-    file->addAction(action(QStringLiteral("open")));
-    files_->setRecentMenu(file->addMenu(tr("Open &recent")));
-    file->addAction(action(QStringLiteral("openExample")));
-    file->addAction(action(QStringLiteral("openSession")));
-    file->addSeparator();
-    file->addAction(action(QStringLiteral("save")));
-    file->addAction(action(QStringLiteral("saveAs")));
-    file->addSeparator();
-    file->addAction(action(QStringLiteral("quit")));
-
-    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
-    edit->addAction(action(QStringLiteral("undo")));
-    edit->addAction(action(QStringLiteral("redo")));
-
-    QMenu* tools = menuBar()->addMenu(tr("&Tools"));
-    tools->addActions(tool_group_->actions());
-    tools->addSeparator();
-    tools->addAction(action(QStringLiteral("snap")));
-    tools->addSeparator();
-    tools->addAction(action(QStringLiteral("calibrate")));
-
-    QMenu* view = menuBar()->addMenu(tr("&View"));
-    view->addAction(action(QStringLiteral("fit")));
-    view->addAction(action(QStringLiteral("showTree")));
-    view->addSeparator();
-    QMenu* panels = view->addMenu(tr("Panels"));
-    for (QDockWidget* dock : findChildren<QDockWidget*>()) {
-        panels->addAction(dock->toggleViewAction());
-    }
-
-    QMenu* run = menuBar()->addMenu(tr("&Run"));
-    for (const char* name : {"plan", "start", "pause", "resume", "stop", "reset"}) {
-        run->addAction(action(QString::fromLatin1(name)));
-    }
-    run->addSeparator();
-    run->addAction(action(QStringLiteral("tracking")));
-    QMenu* settings = menuBar()->addMenu(tr("&Settings"));
-    settings->addAction(action(QStringLiteral("settings")));
-    QMenu* help = menuBar()->addMenu(tr("&Help"));
-    help->addAction(action(QStringLiteral("about")));
-}
-
-void MainWindow::buildToolBars() {
-    QToolBar* run = addToolBar(tr("Run"));
-    run->setObjectName(QStringLiteral("runToolBar"));
-    run->setMovable(false);
-    run->setToolButtonStyle(Qt::ToolButtonTextOnly);
-    for (const char* name : {"plan", "start", "pause", "resume", "reset"}) {
-        run->addAction(action(QString::fromLatin1(name)));
-        if (auto* b = qobject_cast<QToolButton*>(
-                run->widgetForAction(action(QString::fromLatin1(name))))) {
-            b->setObjectName(QStringLiteral("runButton"));
-        }
-    }
-    run->addSeparator();
-    run->addAction(action(QStringLiteral("stop")));
-    run->addSeparator();
-    run->addAction(action(QStringLiteral("tracking")));
-    stop_button_ = qobject_cast<QToolButton*>(run->widgetForAction(action(QStringLiteral("stop"))));
-    stop_button_->setObjectName(QString::fromLatin1(widgets::kStopButtonName));
-    stop_button_->setFocusPolicy(Qt::NoFocus);
-
-    QToolBar* tools = addToolBar(tr("Tools"));
-    tools->setObjectName(QStringLiteral("toolsToolBar"));
-    tools->setToolButtonStyle(Qt::ToolButtonIconOnly);
-    tools->setIconSize(QSize(22, 22));
-    tools->addActions(tool_group_->actions());
-    tools->addSeparator();
-    tools->addAction(action(QStringLiteral("undo")));
-    tools->addAction(action(QStringLiteral("redo")));
-    tools->addSeparator();
-    tools->addAction(action(QStringLiteral("snap")));
-    tools->addAction(action(QStringLiteral("showTree")));
-    tools->addAction(action(QStringLiteral("fit")));
 }
 
 void MainWindow::updateRunControls() {
