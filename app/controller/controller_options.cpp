@@ -1,5 +1,7 @@
 #include "app/controller/controller_options.h"
 
+#include <cmath>
+
 #include "app/args/arguments.h"
 #include "core/arm/shipped_arms.h"
 #include "core/scenario/scenario_loader.h"
@@ -10,8 +12,9 @@ namespace needlesteer::controller {
 
 namespace {
 
-constexpr double kMinRateHz = 100.0;   // the duty-cycle FSM needs ms-scale steps
-constexpr double kMaxRateHz = 4000.0;  // beyond what the Viper's servo interface takes
+constexpr double kMinRateHz = 100.0;       // the duty-cycle FSM needs ms-scale steps
+constexpr double kMaxRateHz = 4000.0;      // beyond what the Viper's servo interface takes
+constexpr double kMaxBevelRollDeg = 45.0;  // needle.bevel_roll_deg's range
 
 cli::Arguments declare() {
     cli::Arguments a;
@@ -22,6 +25,8 @@ cli::Arguments declare() {
         .option("plugin-options", true, "options string for the robot plugin")
         .option("arm", true,
                 "the arm's kinematics: viper_s650 (default), viper_s650_urdf, ur5e or urdf:FILE")
+        .option("bevel-roll-deg", true,
+                "the bevel alignment's roll correction in [-45, 45] deg (default 0)")
         .option("scenario", true, "scenario JSON the simulated rig is built from")
         .option("log", true, "append state changes and link events to this file")
         .option("sessions", true, "record each insertion's session in this folder")
@@ -39,6 +44,7 @@ std::string controllerUsage() {
     return "Usage: needlesteer-controller [--listen ADDR:PORT] [--token-file FILE] [--rate HZ]\n"
            "                              [--robot simulated | --robot plugin:PATH\n"
            "                               [--plugin-options TEXT]] [--arm NAME]\n"
+           "                              [--bevel-roll-deg DEG]\n"
            "                              [--scenario FILE] [--log FILE]\n"
            "                              [--sessions DIR | --no-record]\n"
            "                              [--no-realtime-priority] [--no-memory-lock]\n"
@@ -82,6 +88,12 @@ ControllerOptions parseControllerOptions(const std::vector<std::string>& args) {
         throw cli::UsageError("--rate " + *a.value("rate") + ": expected " +
                               std::to_string(static_cast<int>(kMinRateHz)) + " to " +
                               std::to_string(static_cast<int>(kMaxRateHz)) + " Hz");
+    }
+    o.bevel_roll_deg = a.number("bevel-roll-deg", o.bevel_roll_deg);
+    if (!(std::abs(o.bevel_roll_deg) <= kMaxBevelRollDeg)) {
+        throw cli::UsageError("--bevel-roll-deg " + *a.value("bevel-roll-deg") +
+                              ": expected -45 to 45 deg (beyond, the needle is mounted wrong, not "
+                              "misaligned)");
     }
     const std::string robot = a.value("robot").value_or(o.robot);
     constexpr const char* kPluginPrefix = "plugin:";

@@ -22,6 +22,8 @@
 //                        viper_s650_urdf, ur5e, or urdf:FILE (the lab's own URDF, its root link
 //                        to its only leaf); the plugin is created with it and the simulated rig
 //                        simulates it
+//   --bevel-roll-deg D   the bevel alignment's roll correction, [-45, 45] deg (the console's
+//                        needle.bevel_roll_deg: `needlesteer align-bevel` finds it)
 //   --scenario FILE      the scenario the simulated rig is built from (default: the
 //                        simulation defaults)
 //   --log FILE           append every state change and link event to FILE
@@ -43,6 +45,7 @@ struct ControllerOptions {
     std::string robot_plugin_name;    // as the plugin names itself
     std::string plugin_options;
     ArmChoice arm;
+    double bevel_roll_deg = 0.0;  // the duty cycling turns the bevel by it (rig's needle key)
     std::optional<std::string> scenario_file;
     std::optional<Scenario> scenario;  // loaded from scenario_file
     std::optional<std::string> log_file;

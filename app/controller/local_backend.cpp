@@ -44,6 +44,7 @@ RigConfig rigConfigOf(const Scenario& scenario, const ControllerOptions& options
     config.duty_cycle.delta_s_mm = scenario.duty_cycle.delta_s_mm;
     config.robot.arm = options.arm;
     config.needle_holder = needleHolderDefault(options.arm);
+    config.needle.bevel_roll_deg = options.bevel_roll_deg;
     if (options.robot == "plugin") {
         config.robot.backend = RobotBackend::Plugin;
         config.robot.plugin = options.robot_plugin;

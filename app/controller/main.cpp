@@ -13,6 +13,7 @@
 #include "app/controller/event_log.h"
 #include "app/controller/recording_backend.h"
 #include "core/common/input_error.h"
+#include "core/common/value_range.h"
 #include "hw/link/controller_server.h"
 
 // `needlesteer-controller`: the steering control of section V as its own process, on the
@@ -103,6 +104,9 @@ int run(const std::vector<std::string>& args) {
         return 1;
     }
     log.write("robot backend: " + backend->description());
+    if (options.bevel_roll_deg != 0.0) {
+        log.write("bevel roll correction: " + formatNumber(options.bevel_roll_deg) + " deg");
+    }
     controller::RecordingBackend* recording = nullptr;
     if (options.record) {
         controller::RecordingSettings settings;

@@ -50,6 +50,8 @@ TEST(ControllerProcess, BadOptionsExitTwoWithOneLineNamingTheOption) {
         {{"--listen", "0.0.0.0:18944"}, "needs --token-file"},
         {{"--listen", "127.0.0.1:99999"}, "not a port number"},
         {{"--rate", "5"}, "--rate 5: expected 100 to 4000 Hz"},
+        {{"--bevel-roll-deg", "60"}, "--bevel-roll-deg 60: expected -45 to 45 deg"},
+        {{"--bevel-roll-deg", "nan"}, "--bevel-roll-deg"},
         {{"--robot", "kuka"}, "--robot kuka: unknown backend; expected simulated or plugin:PATH"},
         {{"--robot", "plugin:"}, "--robot plugin:PATH: expected the plugin's path after plugin:"},
         {{"--robot", "plugin:/nonexistent/libarm.so"},
@@ -146,6 +148,17 @@ TEST(ControllerProcess, KillingTheConsoleMidInsertionStopsMotionWithinSixTenthsO
     EXPECT_NEAR(samples.back().insertion_depth_mm, samples.front().insertion_depth_mm, 0.01);
     EXPECT_EQ(samples.back().nu_mm_s, 0.0);
     EXPECT_EQ(samples.back().fsm_state, DutyCycleState::Stop);
+}
+
+// The bevel alignment's correction reaches the controller's duty cycling from its command line
+// (it reads no rig configuration), and the log says which roll is in force.
+TEST(ControllerProcess, TheBevelRollCorrectionIsTakenAndLogged) {
+    ControllerProcess controller(
+        {"--listen", "127.0.0.1:0", "--no-record", "--bevel-roll-deg", "-4.5"});
+    ASSERT_TRUE(controller.waitForLine("bevel roll correction: -4\\.5 deg", 20.0))
+        << controller.allOutput();
+    ::kill(controller.pid(), SIGTERM);
+    EXPECT_EQ(controller.waitForExit(20.0), 0) << controller.allOutput();
 }
 
 TEST(ControllerProcess, SigtermHoldsTheMotionTellsTheConsoleAndExitsZero) {
