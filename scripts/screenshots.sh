@@ -26,3 +26,6 @@ xvfb-run -a -s "-screen 0 1600x1000x24" build/release/app/needlesteer --config "
 cmake --build build/release --target test_app >/dev/null
 NEEDLESTEER_SCREENSHOT_DIR="$PWD/docs/images" QT_QPA_PLATFORM=offscreen \
     build/release/tests/test_app --gtest_filter='CalibrationWizardTest.Walks*' >/dev/null
+cmake --build build/release --target test_widgets_calibration >/dev/null
+NEEDLESTEER_SCREENSHOT_DIR="$PWD/docs/images" QT_QPA_PLATFORM=offscreen \
+    build/release/tests/test_widgets_calibration --gtest_filter='BevelPage.FindsTheRoll*' >/dev/null

@@ -5,6 +5,7 @@
 #include <random>
 
 #include <QAbstractButton>
+#include <QApplication>
 #include <QDir>
 #include <QSignalSpy>
 #include <QTableWidget>
@@ -15,6 +16,7 @@
 #include "widgets/calibration/bevel_plot.h"
 #include "widgets/calibration/calibration_rig.h"
 #include "widgets/calibration/calibration_wizard.h"
+#include "widgets/common/console_style.h"
 
 // The wizard's bevel alignment page over a rig whose needle sits 4 deg off in the holder: the
 // rolled pure insertions come back (later, as from the rig's thread) as the in-plane
@@ -100,7 +102,9 @@ TEST(BevelPage, FindsTheRollAndShowsTheFittedCosine) {
     EXPECT_EQ(table->item(4, 0)->text(), QStringLiteral("30.0"));
     EXPECT_NEAR(table->item(4, 3)->text().toDouble(), b.seenKappaAt(30.0), 1e-6);
     EXPECT_TRUE(table->item(4, 4)->text().startsWith(QStringLiteral("rms ")));
-    // The page with its plot, for the docs and for a look (NEEDLESTEER_SCREENSHOT_DIR).
+    // The page with its plot, for the docs and for a look (NEEDLESTEER_SCREENSHOT_DIR), in the
+    // console's style as the operator sees it.
+    applyConsoleStyle(*qApp);
     f.wizard.setStartId(CalibrationWizard::kBevelPage);
     f.wizard.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&f.wizard));
