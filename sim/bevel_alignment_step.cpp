@@ -2,10 +2,7 @@
 
 #include <vector>
 
-#include "hw/camera/phantom_scene.h"
 #include "hw/camera/pure_insertion_runs.h"
-#include "hw/camera/simulated_calibration.h"
-#include "hw/camera/simulated_camera.h"
 
 namespace needlesteer::sim {
 namespace {
@@ -21,13 +18,8 @@ vision::BevelAlignment alignBevelOnSimulatedCamera(const Scenario& scenario, dou
     if (!scenario.simulation) {
         throw std::runtime_error("bevel alignment: the scenario has no simulation block");
     }
-    camera::SimulatedCamera cam(
-        camera::simulatedCameraFor(scenario, scenario.simulation->seed, camera_fps));
-    camera::SimulatedCalibrationRequest request;
-    request.board = camera::boardFor(scenario.workspace);
-    request.rectified_size_mm = camera::rectifiedAreaFor(scenario.workspace);
     const vision::CameraCalibration calibration =
-        camera::calibrateSimulatedCamera(cam, camera::phantomSceneFor(scenario), request);
+        camera::calibrateSimulatedCameraFor(scenario, camera_fps);
     std::vector<double> holder = kOffsetsDeg;
     for (double& o : holder) {
         o += rig_roll_deg;

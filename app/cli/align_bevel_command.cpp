@@ -22,10 +22,7 @@
 #include "core/scenario/simulation_draw.h"
 #include "core/vision/bevel_alignment.h"
 #include "core/vision/trajectory_file.h"
-#include "hw/camera/phantom_scene.h"
 #include "hw/camera/pure_insertion_runs.h"
-#include "hw/camera/simulated_calibration.h"
-#include "hw/camera/simulated_camera.h"
 #include "hw/config/rig_config.h"
 
 namespace needlesteer::cli {
@@ -104,13 +101,8 @@ void simulate(const Arguments& a, double rig_roll_deg, Inputs& in) {
         }
     }
     // The simulated camera calibrated as an operator would (a chessboard in the plane).
-    camera::SimulatedCamera cam(
-        camera::simulatedCameraFor(scenario, scenario.simulation->seed, fps));
-    camera::SimulatedCalibrationRequest request;
-    request.board = camera::boardFor(scenario.workspace);
-    request.rectified_size_mm = camera::rectifiedAreaFor(scenario.workspace);
     const vision::CameraCalibration calibration =
-        camera::calibrateSimulatedCamera(cam, camera::phantomSceneFor(scenario), request);
+        camera::calibrateSimulatedCameraFor(scenario, fps);
     std::vector<double> holder = in.offsets_deg;
     for (double& o : holder) {
         o += rig_roll_deg;  // the holder turns by the configured roll and the offset

@@ -15,6 +15,17 @@
 
 namespace needlesteer::camera {
 
+vision::CameraCalibration calibrateSimulatedCameraFor(const Scenario& scenario, double fps) {
+    if (!scenario.simulation) {
+        throw std::runtime_error("the scenario has no simulation block: no simulated camera");
+    }
+    SimulatedCamera camera(simulatedCameraFor(scenario, scenario.simulation->seed, fps));
+    SimulatedCalibrationRequest request;
+    request.board = boardFor(scenario.workspace);
+    request.rectified_size_mm = rectifiedAreaFor(scenario.workspace);
+    return calibrateSimulatedCamera(camera, phantomSceneFor(scenario), request);
+}
+
 std::vector<FilmedInsertion> filmPureInsertions(const Scenario& scenario, double fps,
                                                 const std::vector<double>& roll_offsets_deg,
                                                 double depth_mm,

@@ -24,6 +24,11 @@ struct FilmedInsertion {
     double true_out_of_plane_mm = 0.0;     // the true tip's at the end: for tests and reports
 };
 
+// The simulated camera of `scenario` (placed as the console's, at `fps`) calibrated as an operator
+// would: a chessboard laid in the plane, detected and fitted (simulated_calibration.h). What the
+// command-line alignment and the simulator track pure insertions with.
+vision::CameraCalibration calibrateSimulatedCameraFor(const Scenario& scenario, double fps);
+
 // One insertion per roll offset (all 0 for the curvature identification). Throws
 // std::runtime_error when the scenario has no simulation block.
 std::vector<FilmedInsertion> filmPureInsertions(const Scenario& scenario, double fps,

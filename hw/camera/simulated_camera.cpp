@@ -34,19 +34,20 @@ void SimulatedCamera::showChessboard(bool shown) {
     }
 }
 
+std::vector<Eigen::Vector2d> SimulatedCamera::latestNeedle() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (scene_changed_) {
+        renderer_.setScene(scene_);
+        scene_changed_ = false;
+    }
+    return scene_.needle_mm;
+}
+
 GrabResult SimulatedCamera::grab() {
     if (config_.real_time) {
         return grabRealTime();
     }
-    std::vector<Eigen::Vector2d> needle;
-    {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        if (scene_changed_) {
-            renderer_.setScene(scene_);
-            scene_changed_ = false;
-        }
-        needle = scene_.needle_mm;
-    }
+    const std::vector<Eigen::Vector2d> needle = latestNeedle();
     GrabResult result;
     result.status = GrabStatus::Frame;
     result.frame.index = next_index_++;
@@ -83,15 +84,7 @@ void SimulatedCamera::expose(double exposure_s) {
     if (exposure_hook_) {
         exposure_hook_();
     }
-    std::vector<Eigen::Vector2d> needle;
-    {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        if (scene_changed_) {
-            renderer_.setScene(scene_);
-            scene_changed_ = false;
-        }
-        needle = scene_.needle_mm;
-    }
+    const std::vector<Eigen::Vector2d> needle = latestNeedle();
     InFlight shot;
     shot.frame.index = next_index_++;
     shot.frame.t_s = exposure_s;

@@ -69,6 +69,8 @@ class SimulatedCamera final : public CameraSource {
         vision::CameraFrame frame;
         double delivery_s = 0.0;  // from start_
     };
+    // The scene the rig set last (its static layer redrawn when it changed) and its needle.
+    std::vector<Eigen::Vector2d> latestNeedle();
     GrabResult grabRealTime();
     void expose(double exposure_s);
     void sleepUntil(double since_start_s) const;

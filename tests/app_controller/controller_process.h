@@ -6,6 +6,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstring>
@@ -14,6 +16,8 @@
 #include <regex>
 #include <string>
 #include <vector>
+
+#include "core/control/duty_cycle_schedule.h"
 
 // Runs the real `needlesteer-controller` executable as a child process with its stderr on
 // a pipe, for the process-level tests. Every wait is bounded; the destructor kills and
@@ -161,5 +165,25 @@ class ControllerProcess {
     std::vector<std::string> lines_;
     std::size_t scanned_ = 0;
 };
+
+// Waits for a controller started on an ephemeral loopback port to report it; -1 (and a test
+// failure) when it does not.
+inline int startedPort(ControllerProcess& process) {
+    const auto line = process.waitForLine(R"(listening on 127\.0\.0\.1:(\d+))", 20.0);
+    if (!line) {
+        ADD_FAILURE() << "the controller did not report its port:\n" << process.allOutput();
+        return -1;
+    }
+    return std::stoi((*line)[1].str());
+}
+
+// One straight segment (DC = 1) from 0 to `to_mm`.
+inline DutyCycleSchedule straight(double to_mm) {
+    DutyCycleSchedule s;
+    s.plan_id = 1;
+    s.count = 1;
+    s.segments[0] = {0.0, to_mm, 1.0, 1};
+    return s;
+}
 
 }  // namespace needlesteer::controller::testing

@@ -16,29 +16,13 @@ namespace needlesteer::controller {
 namespace {
 
 using testing::ControllerProcess;
+using testing::startedPort;
+using testing::straight;
 using Clock = std::chrono::steady_clock;
 
 std::string tempPath(const std::string& name) {
     return std::string(::testing::TempDir()) + "/needlesteer_controller_" +
            std::to_string(::getpid()) + "_" + name;
-}
-
-// Starts a controller on an ephemeral loopback port and returns the port it reports.
-int startedPort(ControllerProcess& process) {
-    const auto line = process.waitForLine(R"(listening on 127\.0\.0\.1:(\d+))", 20.0);
-    if (!line) {
-        ADD_FAILURE() << "the controller did not report its port:\n" << process.allOutput();
-        return -1;
-    }
-    return std::stoi((*line)[1].str());
-}
-
-DutyCycleSchedule straight(double to_mm) {
-    DutyCycleSchedule s;
-    s.plan_id = 1;
-    s.count = 1;
-    s.segments[0] = {0.0, to_mm, 1.0, 1};
-    return s;
 }
 
 TEST(ControllerProcess, BadOptionsExitTwoWithOneLineNamingTheOption) {

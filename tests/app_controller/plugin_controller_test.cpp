@@ -18,23 +18,8 @@ namespace needlesteer::controller {
 namespace {
 
 using testing::ControllerProcess;
-
-DutyCycleSchedule straight(double to_mm) {
-    DutyCycleSchedule s;
-    s.plan_id = 1;
-    s.count = 1;
-    s.segments[0] = {0.0, to_mm, 1.0, 1};
-    return s;
-}
-
-int startedPort(ControllerProcess& process) {
-    const auto line = process.waitForLine(R"(listening on 127\.0\.0\.1:(\d+))", 20.0);
-    if (!line) {
-        ADD_FAILURE() << "the controller did not report its port:\n" << process.allOutput();
-        return -1;
-    }
-    return std::stoi((*line)[1].str());
-}
+using testing::startedPort;
+using testing::straight;
 
 // Runs `schedule` on the controller at `port` until it reports FINISHED; the last sample.
 std::optional<TelemetrySample> insert(ControllerProcess& controller, int port,
