@@ -260,6 +260,7 @@ int runGenerate(const std::vector<std::string>& args, std::ostream& out, std::os
                                 {"obstacles", n},
                                 {"obstacles_across", g.obstacles_across},
                                 {"planned_length_mm", std::round(g.planned_length_mm * 10) / 10},
+                                {"reach_ratio", std::round(g.reach_ratio * 100) / 100},
                                 {"attempts", g.attempts}});
             } else {
                 out << files[k].string() << ": " << n << (n == 1 ? " obstacle" : " obstacles")

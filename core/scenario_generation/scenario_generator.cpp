@@ -1,5 +1,6 @@
 #include "core/scenario_generation/scenario_generator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -28,6 +29,12 @@ std::string fixed1(double v) {
     return text;
 }
 
+std::string fixed2(double v) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.2f", v);
+    return text;
+}
+
 std::string describe(const GeneratedScenario& g) {
     const Scenario& s = g.scenario;
     const std::size_t n = s.obstacles.size();
@@ -36,7 +43,7 @@ std::string describe(const GeneratedScenario& g) {
            (n == 1 ? " obstacle, " : " obstacles, ") + std::to_string(g.obstacles_across) +
            " across the straight line, needle radius of curvature " +
            fixed1(1.0 / s.needle.kappa_max_per_mm) + " mm, planned path length " +
-           fixed1(g.planned_length_mm) + " mm";
+           fixed1(g.planned_length_mm) + " mm, solvable at " + fixed2(g.reach_ratio) + " kappa_max";
 }
 
 }  // namespace
@@ -81,6 +88,10 @@ std::string settingsProblem(const GeneratorSettings& g) {
                    std::to_string(r.hi);
         }
     }
+    if (!(g.reach_sd >= 0.0 && g.reach_sd <= 10.0)) {
+        return "reach sd: expected 0 to 10 run standard deviations, got " +
+               std::to_string(g.reach_sd);
+    }
     if (!(g.entry_angle_spread_deg >= 0.0 && g.entry_angle_spread_deg < 90.0)) {
         return "entry angle spread: expected 0 to 90 degrees (exclusive), got " +
                std::to_string(g.entry_angle_spread_deg);
@@ -94,6 +105,22 @@ std::string settingsProblem(const GeneratorSettings& g) {
                outOfRange(g.planner_time_limit_s, scenario_limits::kTimeLimitS);
     }
     return {};
+}
+
+double reachRatio(const Scenario& scenario, double reach_sd) {
+    if (!scenario.simulation || scenario.needle.kappa_max_per_mm <= 0.0) {
+        return 1.0;
+    }
+    const SimulationTruth& truth = *scenario.simulation;
+    double low = truth.kappa_max_true_per_mm / scenario.needle.kappa_max_per_mm;
+    for (const KeyDistribution& k : truth.distributions) {
+        if (k.key == "curvature_ratio") {
+            const Distribution& d = k.distribution;
+            low = d.law == Distribution::Law::Normal ? d.a - reach_sd * d.b : d.a;
+        }
+    }
+    // Fewer than 5 % of kappa_max is a straight needle, not a bound worth planning with.
+    return std::clamp(low, 0.05, 1.0);
 }
 
 std::vector<int> shardIndices(int count, int shard, int shards) {
@@ -143,8 +170,22 @@ GeneratedScenario generateScenario(const GeneratorSettings& settings, std::uint6
             throw GenerationError("scenario generator: the loader refused candidate " +
                                   std::to_string(attempt) + " of " + name + ": " + e.what());
         }
-        const Solvability verdict = checkSolvable(
-            unchecked, TerminationCondition::iterationsOnly(unchecked.planner.max_iterations));
+        const TerminationCondition bounded =
+            TerminationCondition::iterationsOnly(unchecked.planner.max_iterations);
+        // First with the least-curving needle the tissue is likely to give (the stricter
+        // check, so the one that refuses most), then the file as `needlesteer plan` reads it.
+        g.reach_ratio = reachRatio(unchecked, settings.reach_sd);
+        if (g.reach_ratio < 1.0) {
+            Scenario weakest = unchecked;
+            weakest.needle.kappa_max_per_mm *= g.reach_ratio;
+            const Solvability reach = checkSolvable(weakest, bounded);
+            if (!reach.solvable) {
+                last_reason = "not solvable at " + fixed2(g.reach_ratio) +
+                              " kappa_max, the tissue's least curvature: " + reach.reason;
+                continue;
+            }
+        }
+        const Solvability verdict = checkSolvable(unchecked, bounded);
         if (!verdict.solvable) {
             last_reason = verdict.reason;
             continue;

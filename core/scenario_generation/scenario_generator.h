@@ -79,7 +79,17 @@ struct GeneratorSettings {
     double curvature_noise_max = 0.08;
     double camera_latency_min_ms = 50.0;
     double camera_latency_max_ms = 150.0;
+    // A candidate must also be solvable by the least-curving needle its tissue is likely to
+    // give a run: kappa_max times min(1, mean ratio - reach_sd run sds). A target only a
+    // needle curving as identified can reach is no test of a controller: a third of the
+    // tissues curve less, and no feedback reaches what the needle cannot.
+    double reach_sd = 2.0;
 };
+
+// The fraction of kappa_max a scenario must be solvable with: min(1, mean - reach_sd sd) of
+// its `curvature_ratio` law (its central value when the ratio is not drawn per run), never
+// below 0.05; 1 without a simulation block.
+double reachRatio(const Scenario& scenario, double reach_sd);
 
 // No solvable candidate within max_attempts, or settings no scenario can meet.
 class GenerationError : public std::runtime_error {
@@ -92,9 +102,12 @@ struct GeneratedScenario {
     std::string text;   // the file, as the project's scenario writer writes it
     std::uint64_t seed = 0;
     int index = 0;
-    int attempts = 0;          // candidates drawn, the accepted one included
-    int obstacles_across = 0;  // obstacles the straight segment entry -> target meets
-    double planned_length_mm = 0.0;
+    int attempts = 0;                // candidates drawn, the accepted one included
+    int obstacles_across = 0;        // obstacles the straight segment entry -> target meets
+    double planned_length_mm = 0.0;  // of the plan `needlesteer plan` finds for the file
+    // The curvature, as a fraction of kappa_max, the scenario was also checked solvable with
+    // (GeneratorSettings::reach_sd).
+    double reach_ratio = 1.0;
     long planner_iterations = 0;
 };
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <map>
@@ -145,6 +146,60 @@ TEST(ScenarioGenerator, EveryScenarioLoadsAndPlans) {
                   std::string::npos)
             << loaded.description;
     }
+}
+
+// A target only a needle curving as identified reaches is no test of a controller: each
+// scenario also plans with the least-curving needle its tissue's law is likely to give a run.
+TEST(ScenarioGenerator, EveryScenarioIsSolvableByTheLeastCurvingNeedleItsTissueGives) {
+    const GeneratorSettings settings;
+    int below_one = 0;
+    for (const GeneratedScenario& g : sample()) {
+        SCOPED_TRACE(g.scenario.name);
+        const auto& law = g.scenario.simulation->distributions.at(0);
+        ASSERT_EQ(law.key, "curvature_ratio");
+        const double expected = std::min(1.0, law.distribution.a - 2.0 * law.distribution.b);
+        EXPECT_DOUBLE_EQ(g.reach_ratio, expected);
+        EXPECT_DOUBLE_EQ(reachRatio(g.scenario, settings.reach_sd), expected);
+        below_one += g.reach_ratio < 1.0;
+        Scenario weakest = g.scenario;
+        weakest.needle.kappa_max_per_mm *= g.reach_ratio;
+        const Solvability s = checkSolvable(
+            weakest, TerminationCondition::iterationsOnly(weakest.planner.max_iterations));
+        EXPECT_TRUE(s.solvable) << s.reason;
+        EXPECT_NE(g.scenario.description.find("solvable at "), std::string::npos);
+    }
+    // Mean ratios are uniform in [0.8, 1.1] and the run sd is 0.04: all but those above 1.08.
+    EXPECT_GE(below_one, 30);
+}
+
+// The check refuses what it should: a tissue curving at half the identified kappa_max needs
+// far more candidates than one curving as identified, and with no spread the bound is the
+// ratio itself.
+TEST(ScenarioGenerator, ATissueThatCurvesLessRefusesMoreCandidates) {
+    GeneratorSettings identified = fewObstacles();
+    identified.curvature_ratio_min = 1.0;
+    identified.curvature_ratio_max = 1.0;
+    identified.curvature_ratio_run_sd = 0.0;
+    GeneratorSettings half = identified;
+    half.curvature_ratio_min = 0.5;
+    half.curvature_ratio_max = 0.5;
+    int attempts_identified = 0;
+    int attempts_half = 0;
+    for (int index = 0; index < 12; ++index) {
+        const GeneratedScenario a = generateScenario(identified, 31, index);
+        const GeneratedScenario b = generateScenario(half, 31, index);
+        EXPECT_DOUBLE_EQ(a.reach_ratio, 1.0);
+        EXPECT_DOUBLE_EQ(b.reach_ratio, 0.5);
+        attempts_identified += a.attempts;
+        attempts_half += b.attempts;
+    }
+    EXPECT_GT(attempts_half, attempts_identified + 6)
+        << attempts_half << " against " << attempts_identified;
+    GeneratorSettings bad;
+    bad.reach_sd = -1.0;
+    EXPECT_EQ(settingsProblem(bad),
+              "reach sd: expected 0 to 10 run standard deviations, got "
+              "-1.000000");
 }
 
 TEST(ScenarioGenerator, ObstacleCountsCoverTheRangeAndSomeBlockTheStraightLine) {
