@@ -20,12 +20,13 @@ set_dir=$tmp/heldout
 "$exe" scenario generate --count "$HELDOUT_COUNT" --seed "$HELDOUT_SEED" --out "$set_dir" \
     --json >"$tmp/generated.json" 2>/dev/null
 
-# run_set MODE EFFECTS OUT [COUNT]: one run of each (of the first COUNT) held-out scenario(s),
-# the per-run JSON lines of all of them in OUT.
+# run_set MODE EFFECTS OUT [COUNT [RESERVE]]: one run of each (of the first COUNT) held-out
+# scenario(s), with the procedure's steering reserve RESERVE (default: the policy's), the
+# per-run JSON lines of all of them in OUT.
 run_set() {
     ls "$set_dir"/gen-*.json | head -n "${4:-100000}" |
-        xargs -P "$jobs" -I{} sh -c '"$0" simulate "$1" --feedback "$2" --tissue "$3" --json --jobs 1 >"$1.$2.$3.jsonl"' \
-            "$exe" {} "$1" "$2"
+        xargs -P "$jobs" -I{} sh -c '"$0" simulate "$1" --feedback "$2" --tissue "$3" --json --jobs 1 ${4:+--steering-reserve "$4"} >"$1.$2.$3.jsonl"' \
+            "$exe" {} "$1" "$2" "${5:-}"
     cat "$set_dir"/gen-*.json."$1.$2".jsonl >"$3"
     rm -f "$set_dir"/gen-*.json."$1.$2".jsonl
 }
@@ -116,5 +117,29 @@ echo "|---|---|---|---|---|---|---|"
 for world in ideal all; do
     run_set tracking "$world" "$tmp/ablation-tracked-$world.jsonl" "$ABLATION_TRACKED"
     row "$world" "$tmp/ablation-tracked-$world.jsonl"
+done
+echo
+echo "### The steering reserve: the first $ABLATION_TRACKED held-out scenarios, tracking"
+echo
+echo "\`simulate --steering-reserve R\` plans with arcs of at most (1 - R) kappa_max while such a"
+echo "plan reaches the target (docs/planner.md, \"Steering reserve\"); the default, 0, plans with"
+echo "all of it, as the paper does. The reserve costs time: a reserved arc has a duty cycle of at"
+echo "least R, and the duty cycling inserts at nu = delta_s DC / T_rot (3), where an arc at"
+echo "kappa_max runs as a pure insertion."
+echo
+echo "| steering reserve | median final error (mm) | p95 (mm) | reached | collisions | median simulated insertion (s) | runs |"
+echo "|---|---|---|---|---|---|---|"
+for reserve in 0 0.1; do
+    if [ "$reserve" = 0 ]; then
+        cp "$tmp/ablation-tracked-all.jsonl" "$tmp/reserve-$reserve.jsonl"
+    else
+        run_set tracking all "$tmp/reserve-$reserve.jsonl" "$ABLATION_TRACKED" "$reserve"
+    fi
+    set -- "$reserve" $(stats "$tmp/reserve-$reserve.jsonl")
+    sim_s=$(grep -v '"summary"' "$tmp/reserve-$reserve.jsonl" |
+        sed -n 's/.*"sim_time_s":\([-0-9.e+]*\).*/\1/p' | sort -g |
+        awk '{ v[n++] = $1 } END { x = 0.5 * (n - 1); lo = int(x); hi = (lo + 1 < n) ? lo + 1 : lo;
+                                 printf "%.0f", v[lo] + (x - lo) * (v[hi] - v[lo]) }')
+    printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$1" "$2" "$3" "$4" "$5" "$sim_s" "$7"
 done
 echo

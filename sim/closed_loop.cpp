@@ -140,6 +140,7 @@ ArcRrtBackendOptions planning(const SimulationOptions& options) {
     ArcRrtBackendOptions p;
     p.depth_cap_mm = options.rig.limits.max_depth_mm;
     p.record_tree = false;  // nothing draws it
+    p.steering_reserve = options.policy.steering_reserve;
     return p;
 }
 

@@ -75,6 +75,9 @@ Arguments simulateArguments() {
                 "the simulated world's effects: ideal (none), all, or a list of torsion, slip, "
                 "misalignment, regions, arm, laws (per-run draws), webcam (default: the "
                 "scenario's simulation block and the measured arm; docs/simulation.md)")
+        .option("steering-reserve", true,
+                "the fraction of kappa_max plans leave in hand, 0 to 0.5 (default 0: plans use "
+                "all of it, as the paper's do; docs/planner.md)")
         .option("align-bevel", false,
                 "run the bevel alignment on each run's simulated camera first and configure its "
                 "correction (needle.bevel_roll_deg)")
@@ -223,6 +226,9 @@ int runSimulate(const std::vector<std::string>& args, std::ostream& out, std::os
                 *a.value("planner-latency-ms"));
         }
         options.planner_latency_s = latency_ms / 1000.0;
+        const double reserve =
+            a.number("steering-reserve", options.policy.steering_reserve, ValueRange{0.0, 0.5});
+        options.policy.steering_reserve = reserve;
         if (const auto inject = a.value("inject"); inject && *inject == "random") {
             random_injection = true;
         } else if (inject) {

@@ -117,6 +117,7 @@ ConsoleParts composeConsole(const RigConfig& config, const QString& config_path)
     parts.config_path = config_path;
     ArcRrtBackendOptions planning;
     planning.depth_cap_mm = config.limits.max_depth_mm;
+    planning.steering_reserve = ProcedurePolicy{}.steering_reserve;  // the console's policy
     parts.planner = std::make_unique<ArcRrtBackend>(planning);
     switch (config.robot.backend) {
         case RobotBackend::Simulated:

@@ -35,6 +35,21 @@ std::vector<TreeSegment> treeSegments(const std::vector<Arc>& tree) {
 ArcRrtBackend::ArcRrtBackend(ArcRrtBackendOptions options)
     : options_(options), replanner_(rrtOptions(options)) {}
 
+ReplanResult ArcRrtBackend::solve(const PlanRequest& request, PlanningProblem problem,
+                                  const TerminationCondition& termination) {
+    if (request.kind == PlanRequest::Kind::Initial) {
+        return replanner_.plan(problem, termination);
+    }
+    if (request.plan_in_force.empty()) {
+        replanner_.reset();
+    } else {
+        replanner_.adopt(request.plan_in_force, request.in_force_reaches_target);
+    }
+    problem.start = request.tip;
+    problem.start_depth_mm = request.depth_mm;
+    return replanner_.update(problem, termination);
+}
+
 PlanOutcome ArcRrtBackend::plan(const PlanRequest& request, const std::atomic<bool>& cancel) {
     PlanningProblem problem = PlanningProblem::fromScenario(request.scenario);
     problem.max_depth_mm = std::min(problem.max_depth_mm, options_.depth_cap_mm);
@@ -44,18 +59,33 @@ PlanOutcome ArcRrtBackend::plan(const PlanRequest& request, const std::atomic<bo
             : TerminationCondition(std::numeric_limits<double>::infinity(),
                                    std::max<long>(1, problem.settings.max_iterations), &cancel);
 
+    // Reserved first; with the whole kappa_max when the reserved search reaches no target (a
+    // closest approach is then also the needle's best with all of its curvature), unless
+    // that finds nothing at all.
+    const double kappa_in_force = problem.kappa_max_per_mm;
+    const double reserve = std::clamp(options_.steering_reserve, 0.0, 0.9);
     ReplanResult result;
-    if (request.kind == PlanRequest::Kind::Initial) {
-        result = replanner_.plan(problem, termination);
-    } else {
-        if (request.plan_in_force.empty()) {
-            replanner_.reset();
-        } else {
-            replanner_.adopt(request.plan_in_force, request.in_force_reaches_target);
+    if (reserve > 0.0) {
+        PlanningProblem reserved = problem;
+        reserved.kappa_max_per_mm = kappa_in_force * (1.0 - reserve);
+        result = solve(request, reserved, termination);
+    }
+    if (reserve <= 0.0 || !result.reaches_target) {
+        // Both searches together keep the request's time limit (the planner watchdog's
+        // deadline): the second has what the first left of it.
+        const double left_s = termination.timeLimitS() - 1e-3 * result.time_ms;
+        const TerminationCondition rest(std::max(left_s, 0.05 * termination.timeLimitS()),
+                                        termination.maxIterations(), &cancel);
+        ReplanResult whole = solve(request, problem, rest);
+        const bool had_plan =
+            result.outcome != ReplanOutcome::kept_previous && !result.plan.empty();
+        const bool whole_has_plan =
+            whole.outcome != ReplanOutcome::kept_previous && !whole.plan.empty();
+        if (reserve <= 0.0 || whole_has_plan || !had_plan) {
+            whole.time_ms += result.time_ms;
+            whole.iterations += result.iterations;
+            result = std::move(whole);
         }
-        problem.start = request.tip;
-        problem.start_depth_mm = request.depth_mm;
-        result = replanner_.update(problem, termination);
     }
 
     PlanOutcome out;
@@ -74,7 +104,7 @@ PlanOutcome ArcRrtBackend::plan(const PlanRequest& request, const std::atomic<bo
         return out;
     }
     try {
-        out.schedule = ReferenceSelector(problem.kappa_max_per_mm).schedule(result.plan);
+        out.schedule = ReferenceSelector(kappa_in_force).schedule(result.plan);
     } catch (const ReferenceError& e) {
         out.success = false;
         out.reaches_target = false;

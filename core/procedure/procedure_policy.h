@@ -60,6 +60,11 @@ struct ProcedurePolicy {
     // point (core/needle/click_heading_fusion.h). The operator's click precision, not the
     // simulated operator's: the procedure never knows the truth of a click.
     ClickHeadingFusionSettings click_fusion;
+    // Plans leave the needle this fraction of kappa_max in hand: arcs of at most (1 - it)
+    // kappa_max while such a plan reaches the target (ArcRrtBackendOptions::steering_reserve;
+    // docs/planner.md, "Steering reserve"). 0, the paper's planning with all of kappa_max,
+    // until the reserve's cost in insertion time is measured on the whole results.
+    double steering_reserve = 0.0;
     // Automatic tracking: the fit of achieved to identified curvature, which the plans use
     // once found (core/needle/curvature_ratio_estimator.h).
     CurvatureRatioSettings curvature_fit;
