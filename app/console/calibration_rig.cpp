@@ -4,6 +4,7 @@
 #include <QMetaObject>
 #include <QtConcurrent/QtConcurrent>
 
+#include "core/scenario/session_mounting.h"
 #include "hw/camera/phantom_scene.h"
 #include "hw/camera/pure_insertion_runs.h"
 #include "hw/camera/simulated_calibration.h"
@@ -12,7 +13,9 @@ namespace needlesteer::console {
 
 ConsoleCalibrationRig::ConsoleCalibrationRig(CameraPipeline& camera, const RigConfig& config,
                                              const Scenario& scenario)
-    : camera_(camera), config_(config), scenario_(scenario) {}
+    // The session's needle, mounted as every insertion of the session has it: the bevel
+    // alignment measures the misalignment the insertions meet.
+    : camera_(camera), config_(config), scenario_(sessionMounting(scenario)) {}
 
 QString ConsoleCalibrationRig::cameraId() const {
     switch (config_.camera.source) {

@@ -3,7 +3,7 @@
 #include <QFile>
 
 #include "core/procedure/arc_rrt_backend.h"
-#include "core/scenario/simulation_draw.h"
+#include "core/scenario/session_mounting.h"
 #include "hw/link/remote_steering_rig.h"
 #include "hw/link/token_file.h"
 #include "hw/robot/local_rig.h"
@@ -30,7 +30,9 @@ std::optional<double> cameraLatencyOf(const Scenario& world) {
 ProcedureController::RigFactory simulatedRigs(std::shared_ptr<const RigConfig> config,
                                               std::shared_ptr<SimulatedWorldHub> hub) {
     // Insertion k of the session simulates the world of seed simulation.seed + k, as run k of
-    // `needlesteer simulate` does: the scenario's laws drawn anew for each insertion.
+    // `needlesteer simulate` does: the tissue's laws drawn anew for each insertion, the
+    // needle's mounting (its bevel misalignment) insertion 0's for the whole session
+    // (core/scenario/session_mounting.h).
     auto insertions = std::make_shared<std::uint64_t>(0);
     return [config, hub, insertions](const Scenario& scenario,
                                      std::string& error) -> std::unique_ptr<SteeringRig> {
@@ -45,8 +47,7 @@ ProcedureController::RigFactory simulatedRigs(std::shared_ptr<const RigConfig> c
                 config->robot.simulation_speed > 1.0 ? RigClock::Paced : RigClock::RealTime;
             LocalRigOptions options = localRigOptions(*config, clock);
             options.loop.warn = [](const std::string&) {};  // shown by the loop statistics
-            const Scenario world =
-                drawSimulation(scenario, scenario.simulation->seed + (*insertions)++);
+            const Scenario world = drawSessionInsertion(scenario, (*insertions)++);
             return std::make_unique<LocalRig>(
                 simulatedRigFactory(world, *config, hub->renew(cameraLatencyOf(world))), options);
         } catch (const std::exception& e) {
@@ -82,10 +83,7 @@ ProcedureController::RigFactory pluginRigs(std::shared_ptr<const RigConfig> conf
             }
             LocalRigOptions options = localRigOptions(*config, clock);
             options.loop.warn = [](const std::string&) {};  // shown by the loop statistics
-            const Scenario world =
-                scenario.simulation
-                    ? drawSimulation(scenario, scenario.simulation->seed + (*insertions)++)
-                    : scenario;
+            const Scenario world = drawSessionInsertion(scenario, (*insertions)++);
             return std::make_unique<LocalRig>(
                 pluginRigFactory(world, *config, hub->renew(cameraLatencyOf(world))), options);
         } catch (const std::exception& e) {

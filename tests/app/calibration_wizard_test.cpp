@@ -13,6 +13,7 @@
 #include <QTest>
 
 #include "app/console/main_window.h"
+#include "core/scenario/session_mounting.h"
 #include "core/vision/calibration_file.h"
 #include "widgets/calibration/bevel_page.h"
 #include "widgets/calibration/board_page.h"
@@ -173,7 +174,14 @@ TEST_F(CalibrationWizardTest, WalksFromTheChessboardToASavedCalibrationInForce) 
     ASSERT_TRUE(wizard->draft().bevel.has_value()) << bevel->resultText().toStdString();
     const double correction = wizard->draft().bevel->correction_deg;
     std::printf("bevel alignment: %s\n", bevel->resultText().toUtf8().constData());
-    EXPECT_LT(std::abs(correction), 3.0);  // the scenario's bevel sits within a few degrees
+    // The session's needle: the misalignment every insertion of this session meets
+    // (core/scenario/session_mounting.h), found to within a degree and corrected.
+    const double mounted_deg =
+        sessionMounting(window->document()->scenario()).simulation->tissue.misalignment.bevel_deg;
+    std::printf("session's bevel misalignment %.2f deg, correction %.2f deg\n", mounted_deg,
+                correction);
+    EXPECT_GT(std::abs(mounted_deg), 0.5);  // drawn, not the law's centre (0)
+    EXPECT_NEAR(correction, -mounted_deg, 1.0);
     picture(wizard, "calibration-wizard-bevel-sim.png");
     QTest::mouseClick(next(wizard), Qt::LeftButton);
 
