@@ -32,3 +32,8 @@ endif()
 if(TARGET bench_view)
     target_link_libraries(bench_view PRIVATE needlesteer_widgets_view needlesteer_widgets_calibration)
 endif()
+
+# The closed-loop simulation's speed (sim/).
+if(TARGET bench_simulation)
+    target_link_libraries(bench_simulation PRIVATE needlesteer_sim)
+endif()
