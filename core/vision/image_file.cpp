@@ -2,6 +2,7 @@
 
 #include <cctype>
 #include <optional>
+#include <string>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -38,6 +39,32 @@ std::optional<Size> pngSize(const Bytes& b) {
         return std::nullopt;
     }
     return Size{b.be32(16), b.be32(20)};
+}
+
+// PNG: every chunk declares its length, and a decoder trusts it: libpng buffers a text
+// chunk whole, so a chunk claiming 2 GB in a 200-byte file allocates 2 GB. The chunks from
+// the signature to IEND must each fit in the bytes that follow; empty when they do (a file
+// that merely ends early is the decoder's to refuse).
+std::string pngChunkProblem(const Bytes& b) {
+    std::size_t at = 8;
+    while (b.has(at, 8)) {
+        const std::uint32_t length = b.be32(at);
+        std::string type;
+        for (std::size_t i = 0; i < 4; ++i) {
+            const unsigned char c = b.data[at + 4 + i];
+            type += std::isalpha(c) != 0 ? static_cast<char>(c) : '?';
+        }
+        if (!b.has(at + 8, static_cast<std::size_t>(length) + 4)) {
+            return "chunk '" + type + "' at byte " + std::to_string(at) + " claims " +
+                   std::to_string(length) + " bytes; the file has " +
+                   std::to_string(b.size - at - 8) + " left after its header";
+        }
+        if (type == "IEND") {
+            break;
+        }
+        at += 12 + static_cast<std::size_t>(length);
+    }
+    return {};
 }
 
 // JPEG: the segments after SOI up to the first start-of-frame marker (SOF0-SOF15 but DHT,
@@ -174,9 +201,11 @@ ImageHeader readImageHeader(const unsigned char* data, std::size_t size, const s
     };
     ImageHeader h;
     std::optional<Size> s;
+    bool png = false;
     if (starts({0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A})) {
         h.format = "PNG";
         s = pngSize(b);
+        png = true;
     } else if (starts({0xFF, 0xD8})) {
         h.format = "JPEG";
         s = jpegSize(b);
@@ -205,6 +234,11 @@ ImageHeader readImageHeader(const unsigned char* data, std::size_t size, const s
                              " pixels; expected 1 to " + std::to_string(kMaxImageSidePx) +
                              " a side and at most " + std::to_string(max_pixels / 1000000) +
                              " megapixels");
+    }
+    if (png) {
+        if (const std::string problem = pngChunkProblem(b); !problem.empty()) {
+            throw ImageFileError(source + ": a PNG that lies about its chunks: " + problem);
+        }
     }
     h.width = static_cast<int>(s->width);
     h.height = static_cast<int>(s->height);

@@ -133,3 +133,37 @@ TEST(BadFiles, EachReaderAcceptsItsOwnFilesAndRefusesTheOthers) {
 
 }  // namespace
 }  // namespace needlesteer::robustness
+
+namespace needlesteer::robustness {
+namespace {
+
+// A PNG whose text chunk claims 2 GB in a file of a few hundred bytes (what the image
+// directory's fuzz target found): libpng would allocate the claim. Refused, by the chunk,
+// before the decoder sees it; the same PNG without the lie reads.
+TEST(BadFiles, APngWhoseChunkClaimsMoreBytesThanTheFileHasIsRefused) {
+    Scratch dir;
+    const cv::Mat image(12, 16, CV_8UC1, cv::Scalar(128));
+    std::vector<unsigned char> encoded;
+    cv::imencode(".png", image, encoded);
+    const std::string good(encoded.begin(), encoded.end());
+    const std::size_t iend = good.rfind("IEND") - 4;  // its length field
+    const std::string lie = bigEndian32(0x7A000025U) + "tEXtdate:create" + bigEndian32(0);
+    const std::string liar = good.substr(0, iend) + lie + good.substr(iend);
+    const std::string good_path = dir.write("good.png", good);
+    const std::string liar_path = dir.write("liar.png", liar);
+    EXPECT_EQ(vision::loadImageFile(good_path, cv::IMREAD_GRAYSCALE).cols, 16);
+    try {
+        (void)vision::loadImageFile(liar_path, cv::IMREAD_GRAYSCALE);
+        ADD_FAILURE() << "the lying PNG was read";
+    } catch (const vision::ImageFileError& e) {
+        const std::string what = e.what();
+        EXPECT_NE(what.find(liar_path), std::string::npos) << what;
+        EXPECT_NE(
+            what.find("chunk 'tEXt' at byte " + std::to_string(iend) + " claims 2046820389 bytes"),
+            std::string::npos)
+            << what;
+    }
+}
+
+}  // namespace
+}  // namespace needlesteer::robustness
