@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <optional>
 #include <regex>
@@ -85,9 +86,16 @@ class ControllerProcess {
 
     pid_t pid() const { return pid_; }
 
+    // Which lines a wait may match: those after the last match (for lines whose order is
+    // fixed), or any the process has written (for a line written by another thread, whose order
+    // against the previous match is not).
+    enum class Since { last_match, start };
+
     // Reads stderr until a line matches `pattern` (returns the match) or `timeout_s` passes.
-    std::optional<std::smatch> waitForLine(const std::string& pattern, double timeout_s) {
+    std::optional<std::smatch> waitForLine(const std::string& pattern, double timeout_s,
+                                           Since since = Since::last_match) {
         const std::regex re(pattern);
+        std::size_t next = since == Since::start ? 0 : scanned_;
         const auto deadline =
             std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
         for (;;) {
@@ -96,10 +104,10 @@ class ControllerProcess {
                 lines_.push_back(pending_.substr(0, newline));
                 pending_.erase(0, newline + 1);
             }
-            for (; scanned_ < lines_.size(); ++scanned_) {
+            for (; next < lines_.size(); ++next) {
                 std::smatch match;
-                if (std::regex_search(lines_[scanned_], match, re)) {
-                    ++scanned_;
+                if (std::regex_search(lines_[next], match, re)) {
+                    scanned_ = std::max(scanned_, next + 1);
                     return match;
                 }
             }
@@ -133,7 +141,7 @@ class ControllerProcess {
         return exit_code_;
     }
 
-    const std::vector<std::string>& lines() const { return lines_; }
+    const std::deque<std::string>& lines() const { return lines_; }
     std::string allOutput() const {
         std::string all;
         for (const auto& l : lines_) {
@@ -162,7 +170,7 @@ class ControllerProcess {
     int err_fd_ = -1;
     std::optional<int> exit_code_;
     std::string pending_;
-    std::vector<std::string> lines_;
+    std::deque<std::string> lines_;  // a deque: a returned match keeps pointing into its line
     std::size_t scanned_ = 0;
 };
 

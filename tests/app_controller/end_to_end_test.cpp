@@ -88,9 +88,7 @@ TEST(ControllerEndToEnd, ARemoteInsertionReachesTheSameFinalErrorAsInProcess) {
     const double remote_error = std::stod((*finished)[1].str());
     // The state change and the truth are logged in the same cycle of the service, in either
     // order.
-    const bool finished_first =
-        controller.allOutput().find("RUNNING -> FINISHED") != std::string::npos;
-    ASSERT_TRUE(finished_first || controller.waitForLine("RUNNING -> FINISHED", 5.0))
+    ASSERT_TRUE(controller.waitForLine("RUNNING -> FINISHED", 5.0, ControllerProcess::Since::start))
         << controller.allOutput();
 
     std::cout << "final error: in-process " << local.final_error_mm << " mm, remote "

@@ -74,10 +74,11 @@ std::optional<Insertion> insertStraight(std::vector<std::string> args, double to
         return std::nullopt;
     }
     const auto last = insert(controller, port, straight(to_mm));
+    // The backend logs the truth from the control side, in either order against FINISHED.
     const auto truth = controller.waitForLine(
         R"(simulation truth at the end: tip \(([-0-9.]+), ([-0-9.]+)\) mm, ([-0-9.]+) deg, )"
         R"(depth ([-0-9.]+) mm)",
-        10.0);
+        10.0, ControllerProcess::Since::start);
     if (!last || !truth) {
         ADD_FAILURE() << controller.allOutput();
         return std::nullopt;
