@@ -75,6 +75,10 @@ struct SimulationOptions {
     // kappa_max.
     double max_sim_time_s = 4 * 3600;
     bool keep_traces = false;  // fill the per-millimetre traces of the result
+    // Tracking: render and rectify whole camera frames rather than only the tracker's region
+    // of interest. The track is the same (the region's pixels are the whole frame's); a
+    // recorded run renders whole frames whatever this says, for the recording.
+    bool whole_frames = false;
     // When set, the run is recorded as a session to this file: live through the recorder
     // thread with `realtime` (as the console records), else written directly in batches.
     std::string record_file;

@@ -12,7 +12,8 @@
 namespace needlesteer::sim {
 
 SimulatedVision::SimulatedVision(const Scenario& scenario, const SimulationOptions& options)
-    : camera_(std::make_unique<camera::SimulatedCamera>(
+    : whole_frames_(options.whole_frames || !options.record_file.empty()),
+      camera_(std::make_unique<camera::SimulatedCamera>(
           camera::simulatedCameraFor(scenario, options.seed, options.camera_fps))),
       scene_(std::make_unique<camera::PhantomScene>(camera::phantomSceneFor(scenario))),
       kappa_max_per_mm_(scenario.needle.kappa_max_per_mm) {
@@ -50,10 +51,6 @@ FrameObservation SimulatedVision::observe(const std::vector<Eigen::Vector2d>& ne
     while (!in_flight_.empty() && in_flight_.front().delivery_t_s <= t_s + 1e-9) {
         const Exposure exposure = std::move(in_flight_.front());
         in_flight_.pop_front();
-        scene_->needle_mm = exposure.needle_mm;
-        const vision::CameraFrame frame =
-            camera_->render(*scene_, exposure.capture_t_s, exposure.index);
-        rectifier_->rectify(frame.image, rectified_);
         const std::optional<TelemetryPoint> then = history_.at(exposure.capture_t_s);
         const double depth_then = then ? then->depth_mm : depth_mm;
         vision::InsertionPrior prior;
@@ -62,6 +59,20 @@ FrameObservation SimulatedVision::observe(const std::vector<Eigen::Vector2d>& ne
         prior.curvature_per_mm =
             then ? kappa_max_per_mm_ * (1.0 - then->duty_cycle) * then->direction : 0.0;
         last_depth_mm_ = depth_then;
+        scene_->needle_mm = exposure.needle_mm;
+        if (whole_frames_) {
+            const vision::CameraFrame frame =
+                camera_->render(*scene_, exposure.capture_t_s, exposure.index);
+            rectifier_->rectify(frame.image, rectified_);
+        } else {
+            // Only what the tracker will read: its region of the rectified frame, from the
+            // camera pixels that region is made of. Those pixels are the whole frame's.
+            const cv::Rect region =
+                tracker_->regionOfInterest(prior, rectifier_->rectification().rectifiedSize());
+            camera_->render(*scene_, exposure.capture_t_s, exposure.index,
+                            rectifier_->sourceRegion(region), frame_);
+            rectifier_->rectify(frame_, rectified_, region);
+        }
         const vision::TipEstimate estimate = tracker_->update(rectified_, prior);
         seen.tracked = true;
         seen.tip_found = estimate.found;

@@ -33,7 +33,10 @@ namespace needlesteer::sim {
 // truth to the tracker. Each frame reaches the tracker its latency after its exposure
 // (the camera's); the tracker's prior is the depth at the capture time (from the
 // telemetry history), and the tip it reports is tagged with that depth, from which the
-// insertion supervisor carries it forward to the robot's depth on arrival.
+// insertion supervisor carries it forward to the robot's depth on arrival. A frame is
+// rendered and rectified only inside the tracker's region of interest, where its pixels are
+// exactly those of the whole frame (options.whole_frames renders all of them: the same track,
+// slower).
 class SimulatedVision {
   public:
     // Calibrates the camera from a rendered chessboard view; throws std::runtime_error with
@@ -55,15 +58,18 @@ class SimulatedVision {
     double calibrationRmsMm() const { return rms_mm_; }
 
     // The last rectified frame (plane millimetres at the calibration's resolution), for the
-    // session recording; empty before the first observe().
+    // session recording; empty before the first observe(). Whole when the run renders whole
+    // frames (a recorded run does), else valid only in the tracker's region of interest.
     const cv::Mat& lastRectified() const { return rectified_; }
     double pixelsPerMm() const { return px_per_mm_; }
 
   private:
+    bool whole_frames_;  // render every pixel, not only those the tracker reads
     std::unique_ptr<camera::SimulatedCamera> camera_;
     std::unique_ptr<camera::PhantomScene> scene_;
     std::unique_ptr<vision::Rectifier> rectifier_;
     std::unique_ptr<vision::TipTracker> tracker_;
+    cv::Mat frame_;  // the camera's image, rendered where the tracker reads
     cv::Mat rectified_;
     double px_per_mm_ = 0.0;
     double kappa_max_per_mm_ = 0.0;

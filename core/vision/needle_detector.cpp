@@ -106,10 +106,11 @@ NeedleDetector::NeedleDetector(const NeedleDetectorConfig& config, double px_per
     side_offset_px_ = std::max(2.5, 0.5 * width_px + 2.5);
 }
 
-bool NeedleDetector::insideImage(const cv::Mat& gray, const Eigen::Vector2d& p) const {
+bool NeedleDetector::insideImage(const cv::Rect& region, const Eigen::Vector2d& p) const {
     const double margin = side_offset_px_ + 2.0;
-    return p.x() >= margin && p.y() >= margin && p.x() <= gray.cols - 1 - margin &&
-           p.y() <= gray.rows - 1 - margin;
+    return p.x() >= region.x + margin && p.y() >= region.y + margin &&
+           p.x() <= region.x + region.width - 1 - margin &&
+           p.y() <= region.y + region.height - 1 - margin;
 }
 
 // Relative darkness of the point against the brighter-than-it background on both sides:
@@ -130,7 +131,8 @@ double NeedleDetector::ridgeResponse(const cv::Mat& gray, const Eigen::Vector2d&
     return (background - centre) / std::max(background, 24.0);
 }
 
-NeedleDetector::Ridge NeedleDetector::searchAcross(const cv::Mat& gray, const Eigen::Vector2d& p,
+NeedleDetector::Ridge NeedleDetector::searchAcross(const cv::Mat& gray, const cv::Rect& region,
+                                                   const Eigen::Vector2d& p,
                                                    const Eigen::Vector2d& tangent,
                                                    double half_width_px) const {
     Ridge ridge;
@@ -142,7 +144,7 @@ NeedleDetector::Ridge NeedleDetector::searchAcross(const cv::Mat& gray, const Ei
     int best = -1;
     for (int k = 0; k < count; ++k) {
         const Eigen::Vector2d q = p + (k - half) * kSpacing * n;
-        responses[k] = insideImage(gray, q) ? ridgeResponse(gray, q, tangent) : -1.0;
+        responses[k] = insideImage(region, q) ? ridgeResponse(gray, q, tangent) : -1.0;
         if (best < 0 || responses[k] > responses[best]) {
             best = k;
         }
@@ -166,10 +168,12 @@ NeedleDetector::Ridge NeedleDetector::searchAcross(const cv::Mat& gray, const Ei
 }
 
 NeedleDetection NeedleDetector::follow(const cv::Mat& gray, const Configuration& start,
-                                       double curvature_per_mm) const {
+                                       double curvature_per_mm, const cv::Rect& asked) const {
     NeedleDetection out;
+    const cv::Rect whole(0, 0, gray.cols, gray.rows);
+    const cv::Rect region = asked.empty() ? whole : asked & whole;
     if (gray.empty() || gray.type() != CV_8UC1 || !start.position.allFinite() ||
-        !std::isfinite(start.angle_rad)) {
+        !std::isfinite(start.angle_rad) || region.empty()) {
         out.failure = DetectionFailure::BadInput;
         return out;
     }
@@ -190,10 +194,10 @@ NeedleDetection NeedleDetector::follow(const cv::Mat& gray, const Configuration&
     std::vector<double> contrasts;
     for (int k = 0; k < 4 && centres.empty(); ++k) {
         const Eigen::Vector2d p = to_px(start.position) + k * step_px * tangent;
-        if (!insideImage(gray, p)) {
+        if (!insideImage(region, p)) {
             continue;
         }
-        const Ridge r = searchAcross(gray, p, tangent, config_.start_search_mm * ppm);
+        const Ridge r = searchAcross(gray, region, p, tangent, config_.start_search_mm * ppm);
         if (r.found) {
             centres.push_back(r.centre_px);
             contrasts.push_back(r.contrast);
@@ -219,11 +223,11 @@ NeedleDetection NeedleDetector::follow(const cv::Mat& gray, const Configuration&
     for (int step = 0; step < max_steps; ++step) {
         tangent = rotated(tangent, turn_per_step);
         const Eigen::Vector2d next = cursor + step_px * tangent;
-        if (!insideImage(gray, next)) {
+        if (!insideImage(region, next)) {
             left_image = gap_px == 0.0;
             break;
         }
-        const Ridge r = searchAcross(gray, next, tangent, config_.lateral_search_mm * ppm);
+        const Ridge r = searchAcross(gray, region, next, tangent, config_.lateral_search_mm * ppm);
         if (!r.found) {
             gap_px += step_px;
             cursor = next;
@@ -313,7 +317,7 @@ NeedleDetection NeedleDetector::follow(const cv::Mat& gray, const Configuration&
         double best = 0.0;
         for (double o = -1.0; o <= 1.0; o += 0.5) {
             const Eigen::Vector2d q = end + s * axis + o * n;
-            if (insideImage(gray, q)) {
+            if (insideImage(region, q)) {
                 best = std::max(best, ridgeResponse(gray, q, axis));
             }
         }

@@ -67,9 +67,10 @@ class NeedleDetector {
     // heading along the needle towards its tip). `curvature_per_mm` is the expected signed
     // curvature: it steers the follower, and it corrects the orientation fitted over the
     // last millimetres to the orientation at the tip itself when too little needle is
-    // visible to measure the curvature in the image.
-    NeedleDetection follow(const cv::Mat& gray, const Configuration& start,
-                           double curvature_per_mm) const;
+    // visible to measure the curvature in the image. Only the pixels inside `region` (of
+    // `gray`; empty: all of it) are read: a needle running out of it leaves the image.
+    NeedleDetection follow(const cv::Mat& gray, const Configuration& start, double curvature_per_mm,
+                           const cv::Rect& region = {}) const;
 
   private:
     struct Ridge {
@@ -79,9 +80,10 @@ class NeedleDetector {
     };
     double ridgeResponse(const cv::Mat& gray, const Eigen::Vector2d& p,
                          const Eigen::Vector2d& tangent) const;
-    Ridge searchAcross(const cv::Mat& gray, const Eigen::Vector2d& p,
+    Ridge searchAcross(const cv::Mat& gray, const cv::Rect& region, const Eigen::Vector2d& p,
                        const Eigen::Vector2d& tangent, double half_width_px) const;
-    bool insideImage(const cv::Mat& gray, const Eigen::Vector2d& p) const;
+    // Whether every sample ridgeResponse takes around `p` lies inside `region`.
+    bool insideImage(const cv::Rect& region, const Eigen::Vector2d& p) const;
 
     NeedleDetectorConfig config_;
     double px_per_mm_;

@@ -1,5 +1,6 @@
 #include "core/vision/plane_rectification.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -144,6 +145,47 @@ void Rectifier::rectify(const cv::Mat& frame, cv::Mat& rectified) const {
     }
     cv::remap(frame, rectified, map_xy_, map_frac_, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
               cv::Scalar::all(0));
+}
+
+void Rectifier::rectify(const cv::Mat& frame, cv::Mat& rectified, const cv::Rect& region) const {
+    if (frame.size() != rectification_.imageSize()) {
+        rectify(frame, rectified);  // refuses it, with the sizes
+        return;
+    }
+    rectified.create(map_xy_.size(), frame.type());
+    const cv::Rect part = region & cv::Rect(cv::Point(0, 0), map_xy_.size());
+    if (part.empty()) {
+        return;
+    }
+    // cv::remap computes each output pixel from its own table entry alone: the region's
+    // tables give the region's pixels of the whole image.
+    cv::Mat out = rectified(part);
+    cv::remap(frame, out, map_xy_(part), map_frac_(part), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+              cv::Scalar::all(0));
+}
+
+cv::Rect Rectifier::sourceRegion(const cv::Rect& region) const {
+    const cv::Size image = rectification_.imageSize();
+    const cv::Rect part = region & cv::Rect(cv::Point(0, 0), map_xy_.size());
+    int x0 = image.width, y0 = image.height, x1 = -1, y1 = -1;
+    for (int r = part.y; r < part.y + part.height; ++r) {
+        const auto* xy = map_xy_.ptr<cv::Vec2s>(r);
+        for (int c = part.x; c < part.x + part.width; ++c) {
+            const int x = xy[c][0], y = xy[c][1];
+            if (x + 1 < 0 || y + 1 < 0 || x >= image.width || y >= image.height) {
+                continue;  // all four neighbours outside: the border value, nothing read
+            }
+            x0 = std::min(x0, x);
+            y0 = std::min(y0, y);
+            x1 = std::max(x1, x + 1);
+            y1 = std::max(y1, y + 1);
+        }
+    }
+    if (x1 < 0) {
+        return {};
+    }
+    return cv::Rect(cv::Point(x0, y0), cv::Point(x1 + 1, y1 + 1)) &
+           cv::Rect(cv::Point(0, 0), image);
 }
 
 }  // namespace needlesteer::vision

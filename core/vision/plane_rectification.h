@@ -71,6 +71,15 @@ class Rectifier {
     // camera image size: a calibration is only valid for the image size it was made at.
     void rectify(const cv::Mat& frame, cv::Mat& rectified) const;
 
+    // Rectifies `region` of the rectified image only: `rectified` is (re)allocated at the
+    // rectified size, its pixels inside `region` are those rectify() writes there, the rest
+    // is left as it was. They are computed from the frame's pixels inside
+    // sourceRegion(region) alone, so a frame need only be valid there.
+    void rectify(const cv::Mat& frame, cv::Mat& rectified, const cv::Rect& region) const;
+    // The camera pixels that rectifying `region` reads (each output pixel reads the 2 x 2
+    // pixels around its source; empty when the region shows nothing of the frame).
+    cv::Rect sourceRegion(const cv::Rect& region) const;
+
   private:
     PlaneRectification rectification_;
     cv::Mat map_xy_;    // CV_16SC2: integer source pixel

@@ -44,6 +44,47 @@ void TipTracker::reset(const Configuration& entry) {
         entry,
         Eigen::Vector3d(sigma * sigma, sigma * sigma, sigma_angle * sigma_angle).asDiagonal());
     last_accepted_ = entry;
+    path_min_mm_ = entry.position;
+    path_max_mm_ = entry.position;
+}
+
+std::pair<double, double> TipTracker::predictionStep(const InsertionPrior& prior) const {
+    if (std::isfinite(prior.depth_increment_mm)) {
+        return {prior.depth_increment_mm, -1.0};
+    }
+    const double ds = speed_known_ ? speed_mm_per_frame_ : 0.0;
+    return {ds, speed_known_ ? 0.5 * std::abs(ds) + 0.3 : 1.0};
+}
+
+cv::Rect TipTracker::regionOfInterest(const InsertionPrior& prior, cv::Size size) const {
+    const cv::Rect whole(0, 0, size.width, size.height);
+    if (state_ != TrackState::Tracking) {
+        return whole;  // the needle may be anywhere along its way from the entry
+    }
+    // The prediction update() makes, on a copy of the filter.
+    TipKalmanFilter predicted = filter_;
+    const auto [ds, sigma_ds] = predictionStep(prior);
+    predicted.predict(ds, std::isfinite(prior.curvature_per_mm) ? prior.curvature_per_mm : 0.0,
+                      sigma_ds);
+    const Eigen::Vector2d tip = predicted.state().position;
+    const Eigen::Matrix2d spread = predicted.covariance().topLeftCorner<2, 2>();
+    const double sigma = std::sqrt(std::max(spread(0, 0), spread(1, 1)));
+    const double margin = config_.region_margin_mm + 3.0 * (std::isfinite(sigma) ? sigma : 1e3);
+    const Eigen::Vector2d lo = path_min_mm_.cwiseMin(tip).array() - margin;
+    const Eigen::Vector2d hi = path_max_mm_.cwiseMax(tip).array() + margin;
+    if (!lo.allFinite() || !hi.allFinite()) {
+        return whole;
+    }
+    // Rectified pixel centres sit at (mm * px/mm - 0.5); clamped before the conversion to int.
+    const double ppm = detector_.pxPerMm();
+    const auto px = [&](double mm, int limit) {
+        return std::clamp(mm * ppm - 0.5, 0.0, static_cast<double>(limit));
+    };
+    const cv::Point from(static_cast<int>(std::floor(px(lo.x(), size.width))),
+                         static_cast<int>(std::floor(px(lo.y(), size.height))));
+    const cv::Point to(static_cast<int>(std::ceil(px(hi.x(), size.width))) + 1,
+                       static_cast<int>(std::ceil(px(hi.y(), size.height))) + 1);
+    return cv::Rect(from, to) & whole;
 }
 
 double TipTracker::confidenceOf(const NeedleDetection& d) const {
@@ -117,18 +158,19 @@ bool TipTracker::addReferenceFrame(const cv::Mat& rectified) {
     }
     cv::accumulate(gray, reference_sum_);
     ++reference_frames_;
-    cv::Mat mean = reference_sum_ / reference_frames_;
+    const cv::Mat mean = reference_sum_ / reference_frames_;
+    reference_level_ = mean;
     // Too dark to divide by (the room around the phantom, the black outside the image):
     // those pixels keep a neutral ratio.
     reference_mask_ = mean > 24.0;
     cv::Mat safe = cv::max(mean, 24.0);
     cv::divide(128.0, safe, reference_inverse_);
-    reference_mean_ = cv::mean(mean, reference_mask_)[0];
     return true;
 }
 
 void TipTracker::clearReference() {
     reference_sum_.release();
+    reference_level_.release();
     reference_inverse_.release();
     reference_mask_.release();
     reference_frames_ = 0;
@@ -141,23 +183,30 @@ TipEstimate TipTracker::update(const cv::Mat& rectified, const InsertionPrior& p
         out.reason = "empty frame";
         return out;
     }
+    // Everything below reads the frame inside this region only.
+    const cv::Rect roi = regionOfInterest(prior, rectified.size());
     const cv::Mat* gray = &rectified;
-    if (rectified.channels() == 3) {
-        cv::cvtColor(rectified, gray_, cv::COLOR_BGR2GRAY);
-        gray = &gray_;
-    } else if (rectified.channels() == 4) {
-        cv::cvtColor(rectified, gray_, cv::COLOR_BGRA2GRAY);
+    if (rectified.channels() == 3 || rectified.channels() == 4) {
+        gray_.create(rectified.size(), CV_8UC1);
+        cv::Mat part = gray_(roi);
+        cv::cvtColor(rectified(roi), part,
+                     rectified.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
         gray = &gray_;
     }
     if (hasReference() && gray->size() == reference_inverse_.size() && gray->depth() == CV_8U) {
-        // 128 I / (g R): the frame relative to the empty phantom, g its overall exposure
-        // relative to the reference's (the needle covers too little to bias the mean).
-        const double frame_mean = cv::mean(*gray, reference_mask_)[0];
-        const double gain = frame_mean > 1.0 ? reference_mean_ / frame_mean : 1.0;
-        gray->convertTo(gray_float_, CV_32FC1);
-        cv::multiply(gray_float_, reference_inverse_, gray_float_, gain);
-        gray_float_.convertTo(normalised_, CV_8UC1);
-        normalised_.setTo(128, ~reference_mask_);
+        // 128 I / (g R): the frame relative to the empty phantom, g its exposure relative to
+        // the reference's over the region (the needle covers too little of it to bias the
+        // mean much, and a ratio the detector reads does not change with g).
+        const cv::Mat mask = reference_mask_(roi);
+        const double frame_mean = cv::mean((*gray)(roi), mask)[0];
+        const double reference_mean = cv::mean(reference_level_(roi), mask)[0];
+        const double gain = frame_mean > 1.0 ? reference_mean / frame_mean : 1.0;
+        (*gray)(roi).convertTo(gray_float_, CV_32FC1);
+        cv::multiply(gray_float_, reference_inverse_(roi), gray_float_, gain);
+        normalised_.create(gray->size(), CV_8UC1);
+        cv::Mat out = normalised_(roi);
+        gray_float_.convertTo(out, CV_8UC1);
+        out.setTo(128, ~mask);
         gray = &normalised_;
     }
     const double kappa = std::isfinite(prior.curvature_per_mm) ? prior.curvature_per_mm : 0.0;
@@ -166,26 +215,21 @@ TipEstimate TipTracker::update(const cv::Mat& rectified, const InsertionPrior& p
     NeedleDetection detection;
     bool gated = false;
     if (state_ == TrackState::Tracking) {
-        double ds = prior.depth_increment_mm;
-        double sigma_ds = -1.0;  // the filter's default: the robot's depth is known
-        if (!std::isfinite(ds)) {
-            ds = speed_known_ ? speed_mm_per_frame_ : 0.0;
-            sigma_ds = speed_known_ ? 0.5 * std::abs(ds) + 0.3 : 1.0;
-        }
+        const auto [ds, sigma_ds] = predictionStep(prior);
         filter_.predict(ds, kappa, sigma_ds);
         const Configuration predicted = filter_.state();
         detection = detector_.follow(
-            *gray, shaftPointBehind(predicted, kappa, config_.shaft_back_mm), kappa);
+            *gray, shaftPointBehind(predicted, kappa, config_.shaft_back_mm), kappa, roi);
         if (!detection.found() && detection.failure != DetectionFailure::LeavesImage) {
             // Off the shaft (a poor prediction): follow the whole needle from the entry.
-            NeedleDetection from_entry = detector_.follow(*gray, entry_, kappa);
+            NeedleDetection from_entry = detector_.follow(*gray, entry_, kappa, roi);
             if (from_entry.found() || from_entry.failure == DetectionFailure::LeavesImage) {
                 detection = std::move(from_entry);
             }
         }
         gated = true;
     } else {
-        detection = detector_.follow(*gray, entry_, kappa);
+        detection = detector_.follow(*gray, entry_, kappa, roi);
     }
 
     if (detection.found()) {
@@ -236,6 +280,10 @@ TipEstimate TipTracker::update(const cv::Mat& rectified, const InsertionPrior& p
     }
     out.state = state_;
     out.tip = filter_.state();
+    if (state_ == TrackState::Tracking && out.tip.position.allFinite()) {
+        path_min_mm_ = path_min_mm_.cwiseMin(out.tip.position);
+        path_max_mm_ = path_max_mm_.cwiseMax(out.tip.position);
+    }
     out.covariance = filter_.covariance();
     out.curvature_per_mm = kappa + filter_.curvatureError();
     last_detection_ = std::move(detection);

@@ -2,6 +2,7 @@
 
 #include <limits>
 #include <string>
+#include <utility>
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -48,6 +49,10 @@ struct TipTrackerConfig {
     double gate_chi2 = 16.27;     // 3 dof, 99.9 %
     double min_confidence = 0.5;
     int misses_before_lost = 6;
+    // Once tracking, a frame is read only around the needle: the box of the entry, the path
+    // the tip was tracked along and its prediction, widened by this much (the detector's
+    // start and tip searches reach 2 mm) and by three standard deviations of the prediction.
+    double region_margin_mm = 8.0;
 };
 
 struct TipEstimate {
@@ -81,13 +86,24 @@ class TipTracker {
     bool hasReference() const { return reference_frames_ > 0; }
 
     // One rectified frame (8-bit BGR or grey) and the insertion model's prediction since
-    // the previous frame.
+    // the previous frame. Only the pixels inside regionOfInterest(prior, its size) are read.
     TipEstimate update(const cv::Mat& rectified, const InsertionPrior& prior);
+
+    // The part of a rectified frame of `size` that the next update() with `prior` reads:
+    // all of it until the needle is tracked (and when it is lost), then the box around the
+    // needle that config().region_margin_mm describes. A camera that can deliver a region
+    // (or a simulated one that renders it) need give only this.
+    cv::Rect regionOfInterest(const InsertionPrior& prior, cv::Size size) const;
+
+    const TipTrackerConfig& config() const { return config_; }
 
     TrackState state() const { return state_; }
     const NeedleDetection& lastDetection() const { return last_detection_; }
 
   private:
+    // The depth increment the filter's prediction uses and its uncertainty (negative: the
+    // filter's default), from the prior or, without a depth, the tracker's own speed.
+    std::pair<double, double> predictionStep(const InsertionPrior& prior) const;
     double confidenceOf(const NeedleDetection& detection) const;
     Eigen::Matrix3d measurementCovariance(const NeedleDetection& detection,
                                           double confidence) const;
@@ -103,15 +119,18 @@ class TipTracker {
     double speed_mm_per_frame_ = 0.0;  // own estimate, for a prior without depth
     bool speed_known_ = false;
     Configuration last_accepted_;
+    // The box (plane mm) of the entry and of every tip the filter held while tracking.
+    Eigen::Vector2d path_min_mm_ = Eigen::Vector2d::Zero();
+    Eigen::Vector2d path_max_mm_ = Eigen::Vector2d::Zero();
     int frames_since_accepted_ = 0;
     NeedleDetection last_detection_;
     cv::Mat gray_;
-    // The reference: the running sum of the grey frames, its inverse scaled to 128, and
-    // the mask of where it is bright enough to divide by.
+    // The reference: the running sum of the grey frames, their mean, its inverse scaled to
+    // 128, and the mask of where it is bright enough to divide by.
     cv::Mat reference_sum_;
+    cv::Mat reference_level_;
     cv::Mat reference_inverse_;
     cv::Mat reference_mask_;
-    double reference_mean_ = 0.0;
     int reference_frames_ = 0;
     cv::Mat gray_float_, normalised_;
 };

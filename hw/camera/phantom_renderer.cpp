@@ -26,6 +26,24 @@ const cv::Vec3f kObstacleTint(80.0F, 110.0F, 175.0F);  // a red-brown inclusion
 const cv::Vec3f kPaper(236.0F, 238.0F, 236.0F);
 const cv::Vec3f kInk(28.0F, 28.0F, 30.0F);
 
+// The pixels a render of `region` computes: the region itself, or, with compression, the
+// region widened to the 16 px blocks it touches (the MCUs of 4:2:0 JPEG, counted from the
+// frame's corner as the encoder counts them) and one block more on every side. The encoder
+// codes each block on its own and the decoder's chroma upsampling reads one chroma sample
+// across a block's edge, so inside the region the pixels come out as the whole frame's do.
+cv::Rect renderedRegion(const cv::Rect& region, const cv::Rect& whole, bool compressed) {
+    const cv::Rect asked = region.empty() ? whole : region & whole;
+    if (!compressed || asked.empty() || asked == whole) {
+        return asked;
+    }
+    constexpr int kBlock = 16;
+    const auto down = [](int v) { return (v / kBlock - 1) * kBlock; };
+    const auto up = [](int v) { return ((v + kBlock - 1) / kBlock + 1) * kBlock; };
+    return cv::Rect(cv::Point(down(asked.x), down(asked.y)),
+                    cv::Point(up(asked.x + asked.width), up(asked.y + asked.height))) &
+           whole;
+}
+
 // splitmix64: a stateless hash, so a frame's noise depends only on seed and index.
 std::uint64_t mix(std::uint64_t x) {
     x += 0x9E3779B97F4A7C15ULL;
@@ -325,9 +343,15 @@ void PhantomRenderer::setScene(const PhantomScene& scene) {
 }
 
 void PhantomRenderer::render(const std::vector<Eigen::Vector2d>& needle_mm, double t_s,
-                             std::int64_t frame_index, cv::Mat& out) const {
-    static_layer_.copyTo(out);
-    const cv::Size size = out.size();
+                             std::int64_t frame_index, cv::Mat& out, const cv::Rect& region) const {
+    const cv::Size size = static_layer_.size();
+    const cv::Rect whole(cv::Point(0, 0), size);
+    const cv::Rect work = renderedRegion(region, whole, config_.webcam.jpeg_quality > 0);
+    out.create(size, CV_8UC3);
+    if (work.empty()) {
+        return;
+    }
+    static_layer_(work).copyTo(out(work));
 
     if (needle_mm.size() >= 2) {
         const double pad = std::ceil(4.0 * config_.blur_sigma_px) + 1.0;
@@ -347,7 +371,8 @@ void PhantomRenderer::render(const std::vector<Eigen::Vector2d>& needle_mm, doub
             if (config_.blur_sigma_px > 0.0) {
                 cv::GaussianBlur(field, field, cv::Size(0, 0), config_.blur_sigma_px);
             }
-            const cv::Rect seen_box = lens_.distortedBox(box);
+            // The lens warp is per pixel: the part of the needle's view inside the region.
+            const cv::Rect seen_box = lens_.distortedBox(box) & work;
             cv::Mat seen;
             if (seen_box.area() > 0) {
                 lens_.warpRegion(field, box, seen_box, seen);
@@ -381,7 +406,7 @@ void PhantomRenderer::render(const std::vector<Eigen::Vector2d>& needle_mm, doub
     const int ox = static_cast<int>((h >> 20) % kNoiseMargin);
     const cv::Vec3f camera_gain = webcamGains(config_.webcam, config_.seed, t_s);
     std::vector<float> gain(static_cast<std::size_t>(size.width) * 3);
-    for (int c = 0; c < size.width; ++c) {
+    for (int c = work.x; c < work.x + work.width; ++c) {
         const float g = static_cast<float>(
             brightness * (1.0 + gradient * (static_cast<double>(c) / size.width - 0.5)));
         for (int k = 0; k < 3; ++k) {
@@ -389,16 +414,22 @@ void PhantomRenderer::render(const std::vector<Eigen::Vector2d>& needle_mm, doub
                 g * camera_gain[k];
         }
     }
-    const int n = size.width * 3;
-    for (int r = 0; r < size.height; ++r) {
+    const int from = 3 * work.x, to = 3 * (work.x + work.width);
+    for (int r = work.y; r < work.y + work.height; ++r) {
         auto* p = out.ptr<std::uint8_t>(r);
         const auto* z = noise_.ptr<std::int8_t>(r + oy) + 3 * ox;
-        for (int i = 0; i < n; ++i) {
+        for (int i = from; i < to; ++i) {
             const float v = p[i] * gain[static_cast<std::size_t>(i)] + z[i] + 0.5F;
             p[i] = static_cast<std::uint8_t>(std::clamp(v, 0.0F, 255.0F));
         }
     }
-    jpegRoundTrip(out, config_.webcam.jpeg_quality, jpeg_buffer_);
+    if (work == whole) {
+        jpegRoundTrip(out, config_.webcam.jpeg_quality, jpeg_buffer_);
+    } else {
+        cv::Mat part = out(work).clone();
+        jpegRoundTrip(part, config_.webcam.jpeg_quality, jpeg_buffer_);
+        part.copyTo(out(work));
+    }
 }
 
 }  // namespace needlesteer::camera

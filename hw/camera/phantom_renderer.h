@@ -49,9 +49,12 @@ class PhantomRenderer {
     void setScene(const PhantomScene& scene);
 
     // Renders frame `frame_index` at simulated time `t_s` with the needle along
-    // `needle_mm` into `out` (8-bit BGR, the camera's size).
+    // `needle_mm` into `out` (8-bit BGR, the camera's size). With a `region` (image px),
+    // only its pixels are rendered, each exactly as the whole frame's render gives it (the
+    // compression is redone over the region widened to whole blocks and one block more);
+    // the rest of `out` is left undefined.
     void render(const std::vector<Eigen::Vector2d>& needle_mm, double t_s, std::int64_t frame_index,
-                cv::Mat& out) const;
+                cv::Mat& out, const cv::Rect& region = {}) const;
 
     const SimulatedCameraConfig& config() const { return config_; }
     // The true plane-mm -> image-px homography (the simulation's truth: tests compare

@@ -122,21 +122,29 @@ double SimulatedCamera::latencyOf(std::int64_t index) const {
     return frameLatencyS(webcam, config_.seed, index);
 }
 
+void SimulatedCamera::adoptScene(const PhantomScene& scene) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (scene_changed_ || !sameStaticContent(scene, scene_)) {
+        renderer_.setScene(scene);
+    }
+    scene_ = scene;
+    scene_changed_ = false;
+}
+
 vision::CameraFrame SimulatedCamera::render(const PhantomScene& scene, double t_s,
                                             std::int64_t index) {
-    {
-        const std::lock_guard<std::mutex> lock(mutex_);
-        if (scene_changed_ || !sameStaticContent(scene, scene_)) {
-            renderer_.setScene(scene);
-        }
-        scene_ = scene;
-        scene_changed_ = false;
-    }
+    adoptScene(scene);
     vision::CameraFrame frame;
     frame.t_s = t_s;
     frame.index = index;
     renderer_.render(scene.needle_mm, t_s, index, frame.image);
     return frame;
+}
+
+void SimulatedCamera::render(const PhantomScene& scene, double t_s, std::int64_t index,
+                             const cv::Rect& region, cv::Mat& image) {
+    adoptScene(scene);
+    renderer_.render(scene.needle_mm, t_s, index, image, region);
 }
 
 }  // namespace needlesteer::camera

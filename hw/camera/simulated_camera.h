@@ -52,6 +52,11 @@ class SimulatedCamera final : public CameraSource {
     // only when the scene differs from the last one by more than its needle. Call from the
     // thread that calls grab().
     vision::CameraFrame render(const PhantomScene& scene, double t_s, std::int64_t index);
+    // The same frame's `region` only (empty: all of it), into `image` (the camera's size; the
+    // pixels inside the region are the whole frame's, the others undefined): for a simulator
+    // whose tracker reads a region of interest.
+    void render(const PhantomScene& scene, double t_s, std::int64_t index, const cv::Rect& region,
+                cv::Mat& image);
 
     // The simulation's truth (plane mm -> image px): for tests, never for the tracker.
     // Before the lens (the pinhole's pixels); truePixelOf includes the lens.
@@ -71,6 +76,8 @@ class SimulatedCamera final : public CameraSource {
     };
     // The scene the rig set last (its static layer redrawn when it changed) and its needle.
     std::vector<Eigen::Vector2d> latestNeedle();
+    // render(): takes `scene` as the latest, its static layer redrawn when it changed.
+    void adoptScene(const PhantomScene& scene);
     GrabResult grabRealTime();
     void expose(double exposure_s);
     void sleepUntil(double since_start_s) const;
