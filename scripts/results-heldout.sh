@@ -30,22 +30,23 @@ run_set() {
     cat "$set_dir"/gen-*.json."$1.$2".jsonl >"$3"
     rm -f "$set_dir"/gen-*.json."$1.$2".jsonl
 }
-# stats FILE: "median p95 reached% collided% median|out-of-plane| runs" over the run lines
-# (the quantiles interpolated as app/cli/run_summary.cpp does).
+# The quantile p of the n sorted values v[0..n-1], interpolated as app/cli/run_summary.cpp
+# does: an awk function for the programs below.
+QUANTILE_AWK='function quantile(v, n, p,   x, lo, hi) {
+    x = p * (n - 1); lo = int(x); hi = (lo + 1 < n) ? lo + 1 : lo
+    return v[lo] + (x - lo) * (v[hi] - v[lo]) }'
+# stats FILE: "median p95 reached% collided% median|out-of-plane| runs" over the run lines.
 stats() {
     grep -v '"summary"' "$1" | sed -n 's/.*"collided":\([a-z]*\).*"final_error_mm":\([-0-9.e+]*\).*"out_of_plane_mm":\([-0-9.e+]*\).*"reached":\([a-z]*\).*/\2 \3 \1 \4/p' |
-        sort -g | awk '
-        function q(p,   x, lo, hi) { x = p * (n - 1); lo = int(x); hi = (lo + 1 < n) ? lo + 1 : lo;
-                                     return e[lo] + (x - lo) * (e[hi] - e[lo]) }
+        sort -g | awk "$QUANTILE_AWK"'
         BEGIN { n = 0 }
         { e[n] = $1; o[n] = ($2 < 0) ? -$2 : $2; c += ($3 == "true"); r += ($4 == "true"); n++ }
         END {
             if (n == 0) { print "- - - - - 0"; exit }
             # the median of |out of plane|: sort its copy
             for (i = 0; i < n; i++) for (j = i + 1; j < n; j++) if (o[j] < o[i]) { t = o[i]; o[i] = o[j]; o[j] = t }
-            x = 0.5 * (n - 1); lo = int(x); hi = (lo + 1 < n) ? lo + 1 : lo
-            printf "%.2f %.2f %.0f%% %.0f%% %.2f %d\n", q(0.5), q(0.95), 100 * r / n, 100 * c / n,
-                o[lo] + (x - lo) * (o[hi] - o[lo]), n
+            printf "%.2f %.2f %.0f%% %.0f%% %.2f %d\n", quantile(e, n, 0.5), quantile(e, n, 0.95),
+                100 * r / n, 100 * c / n, quantile(o, n, 0.5), n
         }'
 }
 row() {  # row LABEL FILE
@@ -138,8 +139,7 @@ for reserve in 0 0.1; do
     set -- "$reserve" $(stats "$tmp/reserve-$reserve.jsonl")
     sim_s=$(grep -v '"summary"' "$tmp/reserve-$reserve.jsonl" |
         sed -n 's/.*"sim_time_s":\([-0-9.e+]*\).*/\1/p' | sort -g |
-        awk '{ v[n++] = $1 } END { x = 0.5 * (n - 1); lo = int(x); hi = (lo + 1 < n) ? lo + 1 : lo;
-                                 printf "%.0f", v[lo] + (x - lo) * (v[hi] - v[lo]) }')
+        awk "$QUANTILE_AWK"'{ v[n++] = $1 } END { printf "%.0f", quantile(v, n, 0.5) }')
     printf '| %s | %s | %s | %s | %s | %s | %s |\n' "$1" "$2" "$3" "$4" "$5" "$sim_s" "$7"
 done
 echo

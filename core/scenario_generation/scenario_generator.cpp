@@ -23,15 +23,9 @@ constexpr int kMaxObstacles = 50;
 constexpr int kMaxAttempts = 100000;
 constexpr int kMaxPlannerIterations = static_cast<int>(scenario_limits::kMaxIterations);
 
-std::string fixed1(double v) {
+std::string fixed(double v, int digits) {
     char text[32];
-    std::snprintf(text, sizeof text, "%.1f", v);
-    return text;
-}
-
-std::string fixed2(double v) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.2f", v);
+    std::snprintf(text, sizeof text, "%.*f", digits, v);
     return text;
 }
 
@@ -42,8 +36,9 @@ std::string describe(const GeneratedScenario& g) {
            ", attempt " + std::to_string(g.attempts) + ", " + std::to_string(n) +
            (n == 1 ? " obstacle, " : " obstacles, ") + std::to_string(g.obstacles_across) +
            " across the straight line, needle radius of curvature " +
-           fixed1(1.0 / s.needle.kappa_max_per_mm) + " mm, planned path length " +
-           fixed1(g.planned_length_mm) + " mm, solvable at " + fixed2(g.reach_ratio) + " kappa_max";
+           fixed(1.0 / s.needle.kappa_max_per_mm, 1) + " mm, planned path length " +
+           fixed(g.planned_length_mm, 1) + " mm, solvable at " + fixed(g.reach_ratio, 2) +
+           " kappa_max";
 }
 
 }  // namespace
@@ -83,7 +78,7 @@ std::string settingsProblem(const GeneratorSettings& g) {
     };
     for (const Range& r : ranges) {
         if (!(r.lo >= r.least && r.lo <= r.hi && std::isfinite(r.hi))) {
-            return std::string(r.name) + ": expected " + fixed1(r.least) +
+            return std::string(r.name) + ": expected " + fixed(r.least, 1) +
                    " <= min <= max (finite), got " + std::to_string(r.lo) + " to " +
                    std::to_string(r.hi);
         }
@@ -180,7 +175,7 @@ GeneratedScenario generateScenario(const GeneratorSettings& settings, std::uint6
             weakest.needle.kappa_max_per_mm *= g.reach_ratio;
             const Solvability reach = checkSolvable(weakest, bounded);
             if (!reach.solvable) {
-                last_reason = "not solvable at " + fixed2(g.reach_ratio) +
+                last_reason = "not solvable at " + fixed(g.reach_ratio, 2) +
                               " kappa_max, the tissue's least curvature: " + reach.reason;
                 continue;
             }
