@@ -95,6 +95,29 @@ TEST(NeedleDetector, GivesNoTipWhenTheNeedleLeavesTheImage) {
     EXPECT_FALSE(d.found());
 }
 
+// A region is read as the whole image: a needle running out of it leaves the image (never a
+// tip at the region's edge), one inside it is found as in the whole image, and a region
+// outside the image is refused.
+TEST(NeedleDetector, ReadsOnlyItsRegionAndItsEdgeIsTheImagesEdge) {
+    const NeedleDetector detector({}, kPxPerMm);
+    const auto needle = test::arc(entry().position, entry().angle_rad, 0.0, 80.0);
+    const cv::Mat img = test::rectifiedPhantom(needle, kPxPerMm, 8);
+    const NeedleDetection whole = detector.follow(img, entry(), 0.0);
+    ASSERT_TRUE(whole.found());
+    // Down to 50 mm of the 85 mm the needle reaches: it runs out of the region.
+    const cv::Rect short_region(100, 0, 120, static_cast<int>(50.0 * kPxPerMm));
+    const NeedleDetection cut = detector.follow(img, entry(), 0.0, short_region);
+    EXPECT_EQ(cut.failure, DetectionFailure::LeavesImage);
+    // A region holding the needle with room to spare gives the whole image's tip exactly.
+    const cv::Rect holding(100, 0, 120, static_cast<int>(95.0 * kPxPerMm));
+    const NeedleDetection inside = detector.follow(img, entry(), 0.0, holding);
+    ASSERT_TRUE(inside.found()) << toString(inside.failure);
+    EXPECT_EQ(inside.tip.position, whole.tip.position);
+    EXPECT_EQ(inside.tip.angle_rad, whole.tip.angle_rad);
+    EXPECT_EQ(detector.follow(img, entry(), 0.0, cv::Rect(-500, -500, 100, 100)).failure,
+              DetectionFailure::BadInput);
+}
+
 TEST(NeedleDetector, ADarkSpeckJustBeyondTheTipDoesNotExtendTheNeedle) {
     const NeedleDetector detector({}, kPxPerMm);
     const auto needle = test::arc(entry().position, entry().angle_rad, 0.0, 40.0);
