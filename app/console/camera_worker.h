@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <QObject>
 #include <QString>
 #include <QTimer>
@@ -56,6 +57,9 @@ struct ProcessedFrame {
     double confidence = 0.0;
     QString track_state;  // "searching", "tracking", "lost"
     QString reason;       // why no tip
+    // The part of the frame the tracker read (plane mm), while it follows the needle; empty
+    // while it searches the whole frame.
+    std::optional<Eigen::AlignedBox2d> tracker_region_mm;
 };
 
 // The camera thread of the console (docs/architecture.md, "Threads"): it grabs frames from the

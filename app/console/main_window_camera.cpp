@@ -81,6 +81,7 @@ void MainWindow::onCameraFrame(const ProcessedFrame& frame) {
     if (!frame.rectified.empty()) {
         view_->setCameraFrame(widgets::toQImage(frame.rectified), frame.px_per_mm);
     }
+    view_->setTrackerRegion(frame.tracked ? frame.tracker_region_mm : std::nullopt);
     slicer_->publishFrame(frame);
     procedure_->onCameraFrame(frame);
 }

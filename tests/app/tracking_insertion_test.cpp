@@ -104,14 +104,28 @@ TEST_F(TrackingInsertionTest, AutomaticTrackingBringsTheNeedleToTheTarget) {
     // latency (50-150 ms of the wall clock, drawn per insertion, x10 simulated time) puts
     // behind the depth the robot has when the frame arrives.
     std::vector<double> lags_mm;
+    // Once the tracker follows the needle it reads a region of the frame, which holds the tip
+    // it finds there; the view shows the region.
+    int in_region = 0, outside_region = 0, region_shown = 0;
     QObject::connect(window->camera(), &CameraPipeline::frameReady, window.get(),
                      [&](const ProcessedFrame& frame) {
                          const auto& latest = window->procedure()->supervisor().latestSample();
                          if (frame.tip_found && latest && frame.depth_mm > 5.0) {
                              lags_mm.push_back(latest->insertion_depth_mm - frame.depth_mm);
                          }
+                         if (frame.tip_found && frame.tracker_region_mm) {
+                             (frame.tracker_region_mm->contains(frame.tip.position)
+                                  ? in_region
+                                  : outside_region)++;
+                         }
+                         region_shown += window->planeView()->overlays().tracker_region ? 1 : 0;
                      });
     insertToTheEnd();
+    std::printf("tracked tips inside the tracker's region: %d, outside: %d\n", in_region,
+                outside_region);
+    EXPECT_GT(in_region, 50);
+    EXPECT_EQ(outside_region, 0);
+    EXPECT_GT(region_shown, 50);
     ASSERT_GT(lags_mm.size(), 50u);
     std::nth_element(lags_mm.begin(), lags_mm.begin() + lags_mm.size() / 2, lags_mm.end());
     const double median_lag_mm = lags_mm[lags_mm.size() / 2];

@@ -57,6 +57,9 @@ inline QColor predictedTip() {
 inline QColor measuredTip() {
     return {0xe0, 0x40, 0xfb};
 }
+inline QColor trackerRegion() {
+    return {0xe0, 0x40, 0xfb, 170};  // the tracked tip's colour, fainter
+}
 inline QColor selection() {
     return {0xff, 0xff, 0xff};
 }

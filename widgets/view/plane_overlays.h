@@ -4,6 +4,7 @@
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include "core/geometry/configuration.h"
 
@@ -27,6 +28,9 @@ struct PlaneOverlays {
     std::optional<Configuration> predicted_tip;  // the model's tip (q_tip estimate)
     std::optional<Configuration> measured_tip;   // last click or tracked tip
     bool measured_tip_tracked = false;           // true: from automatic tracking
+    // The part of the last frame automatic tracking read (its region of interest), while it
+    // follows the needle; empty while it searches the whole frame.
+    std::optional<Eigen::AlignedBox2d> tracker_region;
 };
 
 }  // namespace needlesteer::widgets

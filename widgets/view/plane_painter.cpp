@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include <QCoreApplication>
 #include <QPainterPath>
 #include <QPainterPathStroker>
 
@@ -225,6 +226,31 @@ void drawTip(QPainter& p, const ViewTransform& t, const Configuration& q, const 
     p.drawEllipse(c, 5.5, 5.5);
 }
 
+// Where automatic tracking looks: a dashed box, named at its corner, so that an operator sees
+// why a needle outside it is not followed until the tracker searches the whole frame again.
+void drawTrackerRegion(QPainter& p, const ViewTransform& t, const PlaneScene& scene) {
+    const PlaneOverlays& o = *scene.overlays;
+    if (!o.tracker_region || o.tracker_region->isEmpty()) {
+        return;
+    }
+    const QRectF box =
+        QRectF(t.toWidget(o.tracker_region->min()), t.toWidget(o.tracker_region->max()))
+            .normalized();
+    p.setBrush(Qt::NoBrush);
+    p.setPen(QPen(style::trackerRegion(), 1.2, Qt::DashLine));
+    p.drawRect(box);
+    // The name beside the box's top right corner, off the needle inside it.
+    const QString name = QCoreApplication::translate("PlaneView", "tracking looks here");
+    const QFontMetrics fm = p.fontMetrics();
+    const QRectF label(box.right() + 6.0, box.top(), fm.horizontalAdvance(name) + 12.0,
+                       fm.height() + 6.0);
+    p.setPen(Qt::NoPen);
+    p.setBrush(style::hudBackground());
+    p.drawRoundedRect(label, 3, 3);
+    p.setPen(style::measuredTip());
+    p.drawText(label, Qt::AlignCenter, name);
+}
+
 void drawTips(QPainter& p, const ViewTransform& t, const PlaneScene& scene) {
     const PlaneOverlays& o = *scene.overlays;
     if (o.predicted_tip) {
@@ -355,6 +381,7 @@ void paintPlaneLiveLayer(QPainter& painter, const ViewTransform& transform, cons
     painter.save();
     painter.setRenderHint(QPainter::Antialiasing, true);
     drawNeedleTrace(painter, transform, scene);
+    drawTrackerRegion(painter, transform, scene);
     drawEntryAndTarget(painter, transform, scene);
     drawTips(painter, transform, scene);
     drawGesture(painter, transform, scene.gesture);

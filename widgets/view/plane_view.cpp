@@ -131,6 +131,15 @@ void PlaneView::setMeasuredTip(const std::optional<Configuration>& tip, bool tra
     requestRepaint();
 }
 
+void PlaneView::setTrackerRegion(const std::optional<Eigen::AlignedBox2d>& region_mm) {
+    if (overlays_.tracker_region.has_value() == region_mm.has_value() &&
+        (!region_mm || overlays_.tracker_region->isApprox(*region_mm, 0.0))) {
+        return;  // the same box: no repaint
+    }
+    overlays_.tracker_region = region_mm;
+    requestRepaint();
+}
+
 void PlaneView::setNeedleTrace(const Polyline& trace) {
     overlays_.needle_trace = trace;
     requestRepaint();

@@ -66,6 +66,7 @@ class PlaneView : public QWidget {
     bool showTree() const { return show_tree_; }
     void setPredictedTip(const std::optional<Configuration>& tip);
     void setMeasuredTip(const std::optional<Configuration>& tip, bool tracked);
+    void setTrackerRegion(const std::optional<Eigen::AlignedBox2d>& region_mm);
     void setNeedleTrace(const Polyline& trace);
     void clearOverlays();
     const PlaneOverlays& overlays() const { return overlays_; }

@@ -105,6 +105,27 @@ TEST_F(PlaneViewLayersTest, TheCachedFrameMatchesDirectPaintingAfterEveryKindOfC
     EXPECT_LE(largestDifference(viaView(), direct()), kRounding) << "plans cleared";
 }
 
+// The tracker's region of interest: a dashed box over the view while tracking follows the
+// needle, gone when it is cleared.
+TEST_F(PlaneViewLayersTest, TheTrackersRegionIsDrawnWhileSetAndGoneWhenCleared) {
+    const QImage none = viaView();
+    view->setTrackerRegion(Eigen::AlignedBox2d(Eigen::Vector2d(30, 20), Eigen::Vector2d(70, 90)));
+    ASSERT_TRUE(view->overlays().tracker_region);
+    const QImage boxed = viaView();
+    EXPECT_LE(largestDifference(boxed, direct()), kRounding);
+    // Its left edge, between two dashes or on one: some of the edge's pixels changed.
+    int changed = 0;
+    for (double y = 30.0; y <= 80.0; y += 0.5) {
+        changed += pixelAt(boxed, 30.0, y) != pixelAt(none, 30.0, y) ? 1 : 0;
+    }
+    EXPECT_GT(changed, 20);
+    // Far inside it nothing is drawn.
+    EXPECT_EQ(pixelAt(boxed, 50.0, 60.0), pixelAt(none, 50.0, 60.0));
+    view->setTrackerRegion(std::nullopt);
+    EXPECT_FALSE(view->overlays().tracker_region);
+    EXPECT_LE(largestDifference(viaView(), none), kRounding);
+}
+
 TEST_F(PlaneViewLayersTest, ANewPlanIsDrawnAtOnceAndTheOldOneIsGone) {
     view->setCurrentPlan(line({20, 10}, {20, 140}), true);
     const QImage first = viaView();
