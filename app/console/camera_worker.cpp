@@ -309,16 +309,15 @@ void CameraWorker::process(const vision::CameraFrame& frame) {
         prior.curvature_per_mm = last_prior_.curvature_per_mm;
         depth_at_last_frame_ = last_prior_.depth_mm;
         out.depth_mm = last_prior_.depth_mm;
-        const cv::Size size = out.rectified.size();
-        const cv::Rect region = tracker_->regionOfInterest(prior, size);
-        if (region != cv::Rect(0, 0, size.width, size.height)) {
+        const vision::TipEstimate estimate = tracker_->update(out.rectified, prior);
+        const cv::Rect& region = estimate.region;
+        if (region != cv::Rect(cv::Point(0, 0), out.rectified.size())) {
             // Rectified pixel (c, r) covers plane [c, c + 1) / px_per_mm (docs/vision.md).
             const double mm = 1.0 / out.px_per_mm;
             out.tracker_region_mm = Eigen::AlignedBox2d(
                 Eigen::Vector2d(region.x, region.y) * mm,
                 Eigen::Vector2d(region.x + region.width, region.y + region.height) * mm);
         }
-        const vision::TipEstimate estimate = tracker_->update(out.rectified, prior);
         out.tracked = true;
         out.tip_found = estimate.found;
         out.tip = estimate.tip;

@@ -185,6 +185,7 @@ TipEstimate TipTracker::update(const cv::Mat& rectified, const InsertionPrior& p
     }
     // Everything below reads the frame inside this region only.
     const cv::Rect roi = regionOfInterest(prior, rectified.size());
+    out.region = roi;
     const cv::Mat* gray = &rectified;
     if (rectified.channels() == 3 || rectified.channels() == 4) {
         gray_.create(rectified.size(), CV_8UC1);

@@ -64,6 +64,7 @@ struct TipEstimate {
     double curvature_per_mm = 0.0;
     double confidence = 0.0;  // 0..1, of this frame's measurement
     Configuration measured;   // this frame's raw detection (when a detection was made)
+    cv::Rect region;          // the part of the frame update() read (regionOfInterest)
     std::string reason;       // why not found
 };
 

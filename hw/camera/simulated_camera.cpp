@@ -133,11 +133,10 @@ void SimulatedCamera::adoptScene(const PhantomScene& scene) {
 
 vision::CameraFrame SimulatedCamera::render(const PhantomScene& scene, double t_s,
                                             std::int64_t index) {
-    adoptScene(scene);
     vision::CameraFrame frame;
     frame.t_s = t_s;
     frame.index = index;
-    renderer_.render(scene.needle_mm, t_s, index, frame.image);
+    render(scene, t_s, index, cv::Rect(), frame.image);
     return frame;
 }
 

@@ -132,8 +132,9 @@ void PlaneView::setMeasuredTip(const std::optional<Configuration>& tip, bool tra
 }
 
 void PlaneView::setTrackerRegion(const std::optional<Eigen::AlignedBox2d>& region_mm) {
-    if (overlays_.tracker_region.has_value() == region_mm.has_value() &&
-        (!region_mm || overlays_.tracker_region->isApprox(*region_mm, 0.0))) {
+    const auto& shown = overlays_.tracker_region;
+    if (shown.has_value() == region_mm.has_value() &&
+        (!region_mm || (shown->min() == region_mm->min() && shown->max() == region_mm->max()))) {
         return;  // the same box: no repaint
     }
     overlays_.tracker_region = region_mm;

@@ -141,6 +141,7 @@ TEST(RegionOfInterest, TheTrackerReadsNothingOutsideItsRegion) {
         garbleOutside(garbled, region, static_cast<std::uint32_t>(k + 1));
         const vision::TipEstimate a = whole_tracker.update(rectified, prior);
         const vision::TipEstimate b = region_tracker.update(garbled, prior);
+        EXPECT_EQ(b.region, region) << "frame " << k << ": the estimate says what it read";
         ASSERT_EQ(a.found, b.found) << "frame " << k << ": " << a.reason << " / " << b.reason;
         ASSERT_EQ(a.state, b.state) << "frame " << k;
         EXPECT_EQ(a.tip.position, b.tip.position) << "frame " << k;
